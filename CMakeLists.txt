@@ -1,0 +1,36 @@
+cmake_minimum_required(VERSION 3.25)
+project(sightline VERSION 0.1.0 DESCRIPTION "LiDAR-guided object search with a PTZ camera" LANGUAGES CXX)
+
+# Top-level-only settings: a parent project that adds Sightline keeps its own.
+if(CMAKE_PROJECT_NAME STREQUAL PROJECT_NAME)
+  set(CMAKE_CXX_STANDARD 20)
+  set(CMAKE_CXX_STANDARD_REQUIRED ON)
+  set(CMAKE_CXX_EXTENSIONS OFF)
+  set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+  set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+endif()
+
+option(SIGHTLINE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SIGHTLINE_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(SIGHTLINE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# A cross build for the robot may want only the pure core and its unit tests.
+option(SIGHTLINE_CORE_ONLY "Build only the dependency-light core libraries and their tests" OFF)
+
+include(cmake/SightlineTargets.cmake)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_subdirectory(src/core)
+if(NOT SIGHTLINE_CORE_ONLY)
+  #  add_subdirectory(src/config)
+  #  add_subdirectory(drivers)
+  #  add_subdirectory(src/tools)
+endif()
+
+if(SIGHTLINE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,104 @@
+#pragma once
+// Velodyne data packet -> points. A pure function of the bytes, the calibration and the hour the
+// packet belongs to: no I/O, no clock, no allocation after construction.
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "sightline/velodyne/lidar_point.hpp"
+#include "sightline/velodyne/sensor_model.hpp"
+
+namespace sightline {
+
+inline constexpr int kMaxPointsPerPacket = 384;
+inline constexpr int kMaxFiringsPerPacket = 24;
+
+enum class PacketError : std::uint8_t {
+  kNone,
+  kWrongSize,          // not the 1206-byte data payload
+  kBadBlockFlag,       // a block does not start with FF EE
+  kUnknownReturnMode,  // factory byte 1 is not 0x37, 0x38 or 0x39
+  kAzimuthOutOfRange,  // a block azimuth >= 36000
+  kAzimuthJump,        // consecutive blocks more than 10 deg apart: corrupt
+};
+const char* packet_error_name(PacketError error);
+
+// The fields a stream needs before it decides to decode a packet.
+struct PacketHeader {
+  std::uint32_t timestamp_us = 0;  // microseconds past the hour of the first firing
+  std::uint16_t first_azimuth_cdeg = 0;
+  // Mean azimuth advance between consecutive firings' blocks (pairs in dual mode) [0.01 deg].
+  double block_step_cdeg = 0.0;
+  ReturnMode return_mode = ReturnMode::kStrongest;
+  std::uint8_t product_id = 0;
+};
+
+// Validates the structure of a data packet and reads its header. Never reads past `bytes`.
+PacketError read_packet_header(std::span<const std::uint8_t> bytes, PacketHeader& header);
+
+// One firing sequence (one column of the organised scan).
+struct FiringInfo {
+  double time_s = 0.0;       // time of the sequence's first laser
+  float azimuth_deg = 0.0F;  // azimuth at the sequence's first laser
+  std::uint16_t first_point = 0;
+  std::uint16_t point_count = 0;
+  std::uint32_t return_mask = 0;  // bit r set: ring r has a return
+};
+
+struct DecodedPacket {
+  PacketHeader header;
+  double time_s = 0.0;  // absolute time of the packet timestamp
+  int point_count = 0;
+  int firing_count = 0;
+  std::array<LidarPoint, kMaxPointsPerPacket> points;
+  std::array<FiringInfo, kMaxFiringsPerPacket> firings;
+};
+
+struct RangeGate {
+  double min_range_m = 0.4;
+  double max_range_m = 130.0;
+};
+
+// Start of the hour (absolute seconds) that places `timestamp_us` nearest to `host_time_s`.
+double nearest_hour_start_s(std::uint32_t timestamp_us, double host_time_s);
+
+class PacketDecoder {
+ public:
+  PacketDecoder(const SensorCalibration& calibration, RangeGate gate);
+
+  // Decodes one packet that read_packet_header accepted. `hour_start_s` is the absolute start of
+  // the hour its timestamp counts from.
+  PacketError decode(std::span<const std::uint8_t> bytes, double hour_start_s,
+                     DecodedPacket& out) const;
+
+  const SensorCalibration& calibration() const { return calibration_; }
+
+ private:
+  struct ChannelGeometry {
+    float cos_elevation = 0.0F;
+    float sin_elevation = 0.0F;
+    float vertical_offset_m = 0.0F;
+    std::uint8_t ring = 0;
+    std::uint8_t sequence_in_block = 0;
+    bool starts_sequence = false;
+    float block_fraction = 0.0F;  // time into the block / block duration
+    double offset_in_block_us = 0.0;
+  };
+
+  void decode_single(const std::uint8_t* bytes, DecodedPacket& out) const;
+  void decode_dual(const std::uint8_t* bytes, DecodedPacket& out) const;
+  void emit_point(const std::uint8_t* channel, int channel_index, float azimuth_cdeg,
+                  double time_s, int firing, ReturnType type, DecodedPacket& out) const;
+
+  SensorCalibration calibration_;
+  FiringTiming timing_;
+  float min_range_m_;
+  float max_range_m_;
+  std::array<ChannelGeometry, 32> channels_{};
+  std::vector<float> cos_table_;  // per 0.01 deg
+  std::vector<float> sin_table_;
+};
+
+}  // namespace sightline

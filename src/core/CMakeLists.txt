@@ -1,0 +1,2 @@
+# The pure algorithms: standard library and Eigen only. No I/O, threads or clocks.
+add_subdirectory(velodyne)

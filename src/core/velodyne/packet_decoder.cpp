@@ -1,0 +1,235 @@
+#include "sightline/velodyne/packet_decoder.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "sightline/velodyne/packet_layout.hpp"
+
+namespace sightline {
+namespace {
+
+using namespace velodyne_layout;
+
+constexpr double kRadPerCdeg = std::numbers::pi / 18000.0;
+// More than 10 deg between consecutive blocks is no rotation speed a Velodyne has (1200 RPM
+// moves 0.9 deg a block): the azimuth field is corrupt.
+constexpr int kMaxBlockStepCdeg = 1000;
+
+// Channels are emitted in order and each sequence's channels are contiguous, so a firing's
+// points end where the next firing's begin.
+void count_firing_points(DecodedPacket& out) {
+  for (int f = 0; f < out.firing_count; ++f) {
+    const int end = f + 1 < out.firing_count ? out.firings[f + 1].first_point : out.point_count;
+    out.firings[f].point_count = static_cast<std::uint16_t>(end - out.firings[f].first_point);
+  }
+}
+
+int wrap_cdeg(int diff) { return diff < 0 ? diff + kAzimuthUnitsPerTurn : diff; }
+
+std::uint16_t block_azimuth(const std::uint8_t* bytes, int block) {
+  return load_u16le(bytes + block * kBlockSize + kBlockAzimuthOffset);
+}
+
+}  // namespace
+
+const char* packet_error_name(PacketError error) {
+  switch (error) {
+    case PacketError::kNone:
+      return "none";
+    case PacketError::kWrongSize:
+      return "wrong size";
+    case PacketError::kBadBlockFlag:
+      return "bad block flag";
+    case PacketError::kUnknownReturnMode:
+      return "unknown return mode";
+    case PacketError::kAzimuthOutOfRange:
+      return "azimuth out of range";
+    case PacketError::kAzimuthJump:
+      return "azimuth jump";
+  }
+  return "unknown";
+}
+
+PacketError read_packet_header(std::span<const std::uint8_t> bytes, PacketHeader& header) {
+  if (bytes.size() != kDataPacketSize) return PacketError::kWrongSize;
+  const std::uint8_t* p = bytes.data();
+  for (int b = 0; b < kBlocksPerPacket; ++b) {
+    if (load_u16le(p + b * kBlockSize) != kUpperBlockFlag) return PacketError::kBadBlockFlag;
+    if (block_azimuth(p, b) >= kAzimuthUnitsPerTurn) return PacketError::kAzimuthOutOfRange;
+  }
+  const auto mode = return_mode_from_byte(p[kReturnModeOffset]);
+  if (!mode) return PacketError::kUnknownReturnMode;
+  const int stride = *mode == ReturnMode::kDual ? 2 : 1;
+  int total = 0;
+  for (int b = stride; b < kBlocksPerPacket; b += stride) {
+    const int step = wrap_cdeg(block_azimuth(p, b) - block_azimuth(p, b - stride));
+    if (step > kMaxBlockStepCdeg) return PacketError::kAzimuthJump;
+    total += step;
+  }
+  header.timestamp_us = load_u32le(p + kTimestampOffset);
+  header.first_azimuth_cdeg = block_azimuth(p, 0);
+  header.block_step_cdeg = static_cast<double>(total) / (kBlocksPerPacket / stride - 1);
+  header.return_mode = *mode;
+  header.product_id = p[kProductIdOffset];
+  return PacketError::kNone;
+}
+
+double nearest_hour_start_s(std::uint32_t timestamp_us, double host_time_s) {
+  const double hour = std::floor(host_time_s / 3600.0) * 3600.0;
+  const double candidate = hour + timestamp_us * 1e-6;
+  if (candidate - host_time_s > 1800.0) return hour - 3600.0;
+  if (host_time_s - candidate > 1800.0) return hour + 3600.0;
+  return hour;
+}
+
+PacketDecoder::PacketDecoder(const SensorCalibration& calibration, RangeGate gate)
+    : calibration_(calibration),
+      timing_(firing_timing(calibration.model)),
+      min_range_m_(static_cast<float>(gate.min_range_m)),
+      max_range_m_(static_cast<float>(gate.max_range_m)),
+      cos_table_(kAzimuthUnitsPerTurn + 1),
+      sin_table_(kAzimuthUnitsPerTurn + 1) {
+  for (int i = 0; i <= kAzimuthUnitsPerTurn; ++i) {
+    cos_table_[i] = static_cast<float>(std::cos(i * kRadPerCdeg));
+    sin_table_[i] = static_cast<float>(std::sin(i * kRadPerCdeg));
+  }
+  // Rings count up from the lowest elevation, whatever the firing order.
+  const int lasers = calibration_.laser_count;
+  std::array<int, kMaxLasers> order{};
+  for (int i = 0; i < lasers; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.begin() + lasers, [&](int a, int b) {
+    return calibration_.lasers[a].elevation_deg < calibration_.lasers[b].elevation_deg;
+  });
+  std::array<std::uint8_t, kMaxLasers> ring_of_laser{};
+  for (int r = 0; r < lasers; ++r) ring_of_laser[order[r]] = static_cast<std::uint8_t>(r);
+
+  const double block_us = timing_.sequence_period_us * timing_.sequences_per_block;
+  for (int c = 0; c < kChannelsPerBlock; ++c) {
+    const int laser = c % timing_.lasers_per_sequence;
+    const int sequence = c / timing_.lasers_per_sequence;
+    const double elevation = calibration_.lasers[laser].elevation_deg * std::numbers::pi / 180.0;
+    ChannelGeometry& g = channels_[c];
+    g.cos_elevation = static_cast<float>(std::cos(elevation));
+    g.sin_elevation = static_cast<float>(std::sin(elevation));
+    g.vertical_offset_m = static_cast<float>(calibration_.lasers[laser].vertical_offset_m);
+    g.ring = ring_of_laser[laser];
+    g.sequence_in_block = static_cast<std::uint8_t>(sequence);
+    g.starts_sequence = laser == 0;
+    g.offset_in_block_us = sequence * timing_.sequence_period_us + laser * timing_.laser_spacing_us;
+    g.block_fraction = static_cast<float>(g.offset_in_block_us / block_us);
+  }
+}
+
+PacketError PacketDecoder::decode(std::span<const std::uint8_t> bytes, double hour_start_s,
+                                  DecodedPacket& out) const {
+  const PacketError error = read_packet_header(bytes, out.header);
+  if (error != PacketError::kNone) return error;
+  out.time_s = hour_start_s + out.header.timestamp_us * 1e-6;
+  out.point_count = 0;
+  out.firing_count = 0;
+  if (out.header.return_mode == ReturnMode::kDual) {
+    decode_dual(bytes.data(), out);
+  } else {
+    decode_single(bytes.data(), out);
+  }
+  return PacketError::kNone;
+}
+
+void PacketDecoder::emit_point(const std::uint8_t* channel, int channel_index, float azimuth_cdeg,
+                               double time_s, int firing, ReturnType type,
+                               DecodedPacket& out) const {
+  const std::uint16_t distance = load_u16le(channel);
+  if (distance == 0) return;  // no return
+  const float range = static_cast<float>(distance * calibration_.distance_resolution_m);
+  if (range < min_range_m_ || range > max_range_m_) return;
+  const ChannelGeometry& g = channels_[channel_index];
+  if (azimuth_cdeg >= kAzimuthUnitsPerTurn) azimuth_cdeg -= kAzimuthUnitsPerTurn;
+  // Table lookup plus a first-order correction keeps full precision between 0.01 deg steps.
+  const int index = static_cast<int>(azimuth_cdeg);
+  const float delta = (azimuth_cdeg - static_cast<float>(index)) * static_cast<float>(kRadPerCdeg);
+  const float cos_a = cos_table_[index] - sin_table_[index] * delta;
+  const float sin_a = sin_table_[index] + cos_table_[index] * delta;
+  const float horizontal = range * g.cos_elevation;
+  LidarPoint& p = out.points[out.point_count++];
+  p.x = horizontal * cos_a;
+  p.y = -horizontal * sin_a;
+  p.z = range * g.sin_elevation + g.vertical_offset_m;
+  p.range_m = range;
+  p.azimuth_deg = azimuth_cdeg * 0.01F;
+  p.time_s = time_s;
+  p.intensity = channel[2];
+  p.ring = g.ring;
+  p.return_type = type;
+  p.firing = static_cast<std::uint8_t>(firing);
+  out.firings[firing].return_mask |= 1U << g.ring;
+}
+
+void PacketDecoder::decode_single(const std::uint8_t* bytes, DecodedPacket& out) const {
+  const ReturnType type =
+      out.header.return_mode == ReturnMode::kLast ? ReturnType::kLast : ReturnType::kStrongest;
+  const int sequences = timing_.sequences_per_block;
+  int step = 0;
+  for (int b = 0; b < kBlocksPerPacket; ++b) {
+    const std::uint16_t azimuth = block_azimuth(bytes, b);
+    // The last block has no successor: it keeps the previous block's step.
+    if (b + 1 < kBlocksPerPacket) step = wrap_cdeg(block_azimuth(bytes, b + 1) - azimuth);
+    const std::uint8_t* channels = bytes + b * kBlockSize + kBlockChannelsOffset;
+    const double block_time = out.time_s + b * sequences * timing_.sequence_period_us * 1e-6;
+    for (int s = 0; s < sequences; ++s) {
+      FiringInfo& f = out.firings[out.firing_count++];
+      f.time_s = block_time + s * timing_.sequence_period_us * 1e-6;
+      f.azimuth_deg = static_cast<float>(
+          std::fmod(azimuth + step * static_cast<double>(s) / sequences, 36000.0) * 0.01);
+      f.return_mask = 0;
+    }
+    for (int c = 0; c < kChannelsPerBlock; ++c) {
+      const ChannelGeometry& g = channels_[c];
+      const int firing = b * sequences + g.sequence_in_block;
+      if (g.starts_sequence) out.firings[firing].first_point = static_cast<std::uint16_t>(out.point_count);
+      emit_point(channels + c * kChannelSize, c,
+                 static_cast<float>(azimuth) + static_cast<float>(step) * g.block_fraction,
+                 block_time + g.offset_in_block_us * 1e-6, firing, type, out);
+    }
+  }
+  count_firing_points(out);
+}
+
+void PacketDecoder::decode_dual(const std::uint8_t* bytes, DecodedPacket& out) const {
+  const int sequences = timing_.sequences_per_block;
+  int step = 0;
+  for (int b = 0; b < kBlocksPerPacket; b += 2) {
+    // The even block holds the last return, the odd one the strongest (or second strongest).
+    const std::uint16_t azimuth = block_azimuth(bytes, b);
+    if (b + 2 < kBlocksPerPacket) step = wrap_cdeg(block_azimuth(bytes, b + 2) - azimuth);
+    const std::uint8_t* last = bytes + b * kBlockSize + kBlockChannelsOffset;
+    const std::uint8_t* strongest = last + kBlockSize;
+    const double block_time = out.time_s + (b / 2) * sequences * timing_.sequence_period_us * 1e-6;
+    const int first_firing = out.firing_count;
+    for (int s = 0; s < sequences; ++s) {
+      FiringInfo& f = out.firings[out.firing_count++];
+      f.time_s = block_time + s * timing_.sequence_period_us * 1e-6;
+      f.azimuth_deg = static_cast<float>(
+          std::fmod(azimuth + step * static_cast<double>(s) / sequences, 36000.0) * 0.01);
+      f.return_mask = 0;
+    }
+    for (int c = 0; c < kChannelsPerBlock; ++c) {
+      const ChannelGeometry& g = channels_[c];
+      const int firing = first_firing + g.sequence_in_block;
+      if (g.starts_sequence) out.firings[firing].first_point = static_cast<std::uint16_t>(out.point_count);
+      const float az = static_cast<float>(azimuth) + static_cast<float>(step) * g.block_fraction;
+      const double time = block_time + g.offset_in_block_us * 1e-6;
+      const std::uint8_t* l = last + c * kChannelSize;
+      const std::uint8_t* s = strongest + c * kChannelSize;
+      if (load_u16le(l) == load_u16le(s)) {
+        emit_point(l, c, az, time, firing, ReturnType::kBoth, out);
+      } else {
+        emit_point(l, c, az, time, firing, ReturnType::kLast, out);
+        emit_point(s, c, az, time, firing, ReturnType::kStrongest, out);
+      }
+    }
+  }
+  count_firing_points(out);
+}
+
+}  // namespace sightline

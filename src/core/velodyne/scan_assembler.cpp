@@ -1,0 +1,65 @@
+#include "sightline/velodyne/scan_assembler.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sightline {
+
+ScanAssembler::ScanAssembler(const ScanAssemblerOptions& options) : options_(options) {
+  current_.points.reserve(options_.max_points_per_scan);
+  current_.firings.reserve(options_.max_firings_per_scan);
+  start_scan(true);  // the stream starts wherever the sensor happens to point
+}
+
+bool ScanAssembler::crosses_cut(const FiringInfo& firing) {
+  // Azimuth measured from the cut: it falls by about a full turn exactly when the sensor sweeps
+  // past the cut. Small backward steps (jitter) are not a new revolution.
+  double relative = std::fmod(firing.azimuth_deg - options_.cut_azimuth_deg, 360.0);
+  if (relative < 0.0) relative += 360.0;
+  const bool crossed = have_previous_ && relative < previous_relative_deg_ - 180.0;
+  previous_relative_deg_ = relative;
+  return crossed;
+}
+
+void ScanAssembler::start_scan(bool partial) {
+  current_.index = next_index_++;
+  current_.partial = partial;
+  current_.overflowed = false;
+  current_.lost_packets = 0;
+  current_.dropped_points = 0;
+  current_.ring_count = options_.ring_count;
+  current_.points.clear();
+  current_.firings.clear();
+  current_.start_time_s = 0.0;
+  current_.end_time_s = 0.0;
+}
+
+void ScanAssembler::append_firing(const DecodedPacket& packet, int firing,
+                                  std::uint32_t packet_index) {
+  const FiringInfo& info = packet.firings[firing];
+  have_previous_ = true;
+  previous_time_s_ = info.time_s;
+  const std::size_t room_points = current_.points.capacity() - current_.points.size();
+  if (current_.firings.size() == current_.firings.capacity() || info.point_count > room_points) {
+    current_.overflowed = true;
+    current_.dropped_points += info.point_count;
+    return;
+  }
+  if (current_.firings.empty()) current_.start_time_s = info.time_s;
+  ScanFiring& out = current_.firings.emplace_back();
+  out.time_s = info.time_s;
+  out.azimuth_deg = info.azimuth_deg;
+  out.packet_index = packet_index;
+  out.first_point = static_cast<std::uint32_t>(current_.points.size());
+  out.point_count = info.point_count;
+  out.firing_in_packet = static_cast<std::uint8_t>(firing);
+  out.return_mask = info.return_mask;
+  const LidarPoint* first = packet.points.data() + info.first_point;
+  current_.points.insert(current_.points.end(), first, first + info.point_count);
+  current_.end_time_s = info.time_s;
+  if (info.point_count > 0) {
+    current_.end_time_s = std::max(current_.end_time_s, first[info.point_count - 1].time_s);
+  }
+}
+
+}  // namespace sightline
