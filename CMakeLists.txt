@@ -25,9 +25,9 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(src/core)
 if(NOT SIGHTLINE_CORE_ONLY)
-  #  add_subdirectory(src/config)
-  #  add_subdirectory(drivers)
-  #  add_subdirectory(src/tools)
+  add_subdirectory(src/config)
+  add_subdirectory(drivers)
+  add_subdirectory(src/tools)
 endif()
 
 if(SIGHTLINE_BUILD_TESTS)

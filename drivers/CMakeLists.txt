@@ -1,0 +1,14 @@
+# Edges to files and hardware. Each depends on core plus the one library it wraps.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PCAP REQUIRED IMPORTED_TARGET libpcap)
+find_package(Boost 1.74 REQUIRED)
+
+sightline_library(sightline_pcap
+  SOURCES src/pcap_reader.cpp
+  INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE_DEPS PkgConfig::PCAP)
+
+sightline_library(sightline_udp
+  SOURCES src/udp_source.cpp
+  INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC_DEPS Boost::headers)

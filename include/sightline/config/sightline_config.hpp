@@ -1,0 +1,19 @@
+#pragma once
+// The whole configuration file: one section per area, each parsed by its own file.
+
+#include <string>
+
+#include "sightline/config/sensor_config.hpp"
+
+namespace sightline::config {
+
+struct SightlineConfig {
+  std::string source;  // file it was read from
+  SensorConfig sensor;
+};
+
+// Throws ConfigError naming file, line and key for any invalid or unknown key.
+SightlineConfig load_config(const std::string& file);
+SightlineConfig parse_config(Section root);
+
+}  // namespace sightline::config

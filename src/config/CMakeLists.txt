@@ -1,0 +1,8 @@
+# Configuration loading (yaml-cpp). Each area's section has its own parser file.
+find_package(yaml-cpp REQUIRED)
+sightline_library(sightline_config
+  SOURCES
+    config_reader.cpp
+    sensor_config.cpp
+    sightline_config.cpp
+  PUBLIC_DEPS sightline::sightline_velodyne yaml-cpp)

@@ -1,0 +1,18 @@
+#include "sightline/config/sightline_config.hpp"
+
+namespace sightline::config {
+
+SightlineConfig parse_config(Section root) {
+  SightlineConfig c;
+  c.sensor = parse_sensor_config(root.child("sensor"));
+  root.finish();
+  return c;
+}
+
+SightlineConfig load_config(const std::string& file) {
+  SightlineConfig c = parse_config(Section::load_file(file));
+  c.source = file;
+  return c;
+}
+
+}  // namespace sightline::config

@@ -1,0 +1,12 @@
+#pragma once
+// Registration of the `sightline` subcommands; each adds itself and its callback to the app.
+
+#include <CLI/CLI.hpp>
+
+namespace sightline::tools {
+
+void add_info_command(CLI::App& app);
+void add_decode_command(CLI::App& app);
+void add_bench_command(CLI::App& app);
+
+}  // namespace sightline::tools

@@ -1,0 +1,23 @@
+// `sightline`: the bench and operator tool. Each subcommand lives in its own *_command.cpp.
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"sightline: LiDAR-guided object search for a pan-tilt-zoom camera"};
+  app.require_subcommand(1);
+  sightline::tools::add_info_command(app);
+  sightline::tools::add_decode_command(app);
+  sightline::tools::add_bench_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "sightline: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
