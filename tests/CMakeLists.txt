@@ -21,3 +21,4 @@ function(sightline_test name)
 endfunction()
 
 add_subdirectory(velodyne)
+add_subdirectory(ptz)

@@ -1,2 +1,3 @@
 # The pure algorithms: standard library and Eigen only. No I/O, threads or clocks.
 add_subdirectory(velodyne)
+add_subdirectory(ptz)

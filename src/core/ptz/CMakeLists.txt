@@ -1,0 +1,9 @@
+# PTZ protocol codecs, head model and aiming maths: standard library and Eigen only.
+sightline_library(sightline_ptz
+  SOURCES
+    visca_codec.cpp
+    visca_reply.cpp
+    pelco_codec.cpp
+    head_model.cpp
+    waypoint_math.cpp
+  PUBLIC_DEPS Eigen3::Eigen)
