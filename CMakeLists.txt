@@ -28,6 +28,7 @@ if(NOT SIGHTLINE_CORE_ONLY)
   add_subdirectory(src/config)
   add_subdirectory(drivers)
   add_subdirectory(src/tools)
+  add_subdirectory(src/daemon)
 endif()
 
 if(SIGHTLINE_BUILD_TESTS)

@@ -22,3 +22,4 @@ endfunction()
 
 add_subdirectory(velodyne)
 add_subdirectory(ptz)
+add_subdirectory(daemon)

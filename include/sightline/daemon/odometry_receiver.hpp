@@ -1,0 +1,59 @@
+#pragma once
+// The odometry thread's live input: UDP datagrams carrying one or more TUM lines. Each valid
+// pose becomes the latest pose (a seqlock the real-time loop reads without waiting) and is also
+// queued for the loop's time-ordered pose buffer. Malformed lines, foreign senders and poses
+// older than the latest are counted and skipped.
+
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "sightline/daemon/drop_oldest_queue.hpp"
+#include "sightline/daemon/seqlock.hpp"
+#include "sightline/daemon/signal_waiter.hpp"
+
+namespace sightline::daemon {
+
+struct OdometryCounters {
+  std::atomic<std::uint64_t> datagrams{0};
+  std::atomic<std::uint64_t> poses{0};
+  std::atomic<std::uint64_t> malformed_lines{0};
+  std::atomic<std::uint64_t> out_of_order{0};
+  std::atomic<std::uint64_t> foreign_source{0};
+};
+
+struct OdometryReceiverOptions {
+  std::string bind_address = "0.0.0.0";
+  std::uint16_t port = 0;      // 0: any free port (tests)
+  std::string allowed_source;  // empty: accept any sender
+};
+
+class OdometryUdpReceiver {
+ public:
+  // Binds at construction; throws std::runtime_error naming the address on failure.
+  OdometryUdpReceiver(const OdometryReceiverOptions& options, LatestPose& latest,
+                      DropOldestQueue<PoseSample>* queue);
+  ~OdometryUdpReceiver();
+  OdometryUdpReceiver(const OdometryUdpReceiver&) = delete;
+  OdometryUdpReceiver& operator=(const OdometryUdpReceiver&) = delete;
+
+  std::uint16_t bound_port() const;
+  // Receives until run_state.stopping(); checks the flag at least every 100 ms.
+  void run(const RunState& run_state);
+  const OdometryCounters& counters() const { return counters_; }
+
+  // Parses one datagram's text (exposed for tests and the replay path).
+  void handle_datagram(std::string_view text, double received_s);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  LatestPose& latest_;
+  DropOldestQueue<PoseSample>* queue_;
+  OdometryCounters counters_;
+  std::optional<double> last_t_;
+};
+
+}  // namespace sightline::daemon

@@ -1,0 +1,114 @@
+#include "sightline/daemon/odometry_receiver.hpp"
+
+#include <fmt/format.h>
+
+#include <array>
+#include <boost/asio/io_context.hpp>
+#include <boost/asio/ip/udp.hpp>
+#include <chrono>
+#include <functional>
+#include <stdexcept>
+
+#include "sightline/daemon/tum_line.hpp"
+
+namespace sightline::daemon {
+
+namespace asio = boost::asio;
+using asio::ip::udp;
+
+struct OdometryUdpReceiver::Impl {
+  asio::io_context io;
+  udp::socket socket{io};
+  std::optional<asio::ip::address> allowed;
+  std::array<char, 65536> buffer{};
+  udp::endpoint sender;
+};
+
+OdometryUdpReceiver::OdometryUdpReceiver(const OdometryReceiverOptions& options, LatestPose& latest,
+                                         DropOldestQueue<PoseSample>* queue)
+    : impl_(std::make_unique<Impl>()), latest_(latest), queue_(queue) {
+  boost::system::error_code ec;
+  const auto address = asio::ip::make_address(options.bind_address, ec);
+  if (ec) {
+    throw std::runtime_error(
+        fmt::format("odometry.udp.bind_address '{}' is not an IP address", options.bind_address));
+  }
+  if (!options.allowed_source.empty()) {
+    impl_->allowed = asio::ip::make_address(options.allowed_source, ec);
+    if (ec) {
+      throw std::runtime_error(fmt::format("odometry.udp.allowed_source '{}' is not an IP address",
+                                           options.allowed_source));
+    }
+  }
+  const udp::endpoint endpoint(address, options.port);
+  impl_->socket.open(endpoint.protocol(), ec);
+  if (!ec) impl_->socket.bind(endpoint, ec);
+  if (ec) {
+    throw std::runtime_error(fmt::format("cannot bind the odometry UDP socket to {}:{}: {}",
+                                         options.bind_address, options.port, ec.message()));
+  }
+}
+
+OdometryUdpReceiver::~OdometryUdpReceiver() = default;
+
+std::uint16_t OdometryUdpReceiver::bound_port() const {
+  boost::system::error_code ec;
+  return impl_->socket.local_endpoint(ec).port();
+}
+
+void OdometryUdpReceiver::handle_datagram(std::string_view text, double received_s) {
+  counters_.datagrams.fetch_add(1, std::memory_order_relaxed);
+  while (!text.empty()) {
+    const auto nl = text.find('\n');
+    const std::string_view line = text.substr(0, nl);
+    text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
+    PoseSample pose;
+    const TumLine kind = parse_tum_line(line, pose);
+    if (kind == TumLine::kSkip) continue;
+    if (kind == TumLine::kMalformed) {
+      counters_.malformed_lines.fetch_add(1, std::memory_order_relaxed);
+      continue;
+    }
+    if (last_t_ && pose.t_s <= *last_t_) {
+      counters_.out_of_order.fetch_add(1, std::memory_order_relaxed);
+      continue;
+    }
+    last_t_ = pose.t_s;
+    pose.received_s = received_s;
+    latest_.store(pose);
+    if (queue_ != nullptr) queue_->push(pose);
+    counters_.poses.fetch_add(1, std::memory_order_relaxed);
+  }
+}
+
+static double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+void OdometryUdpReceiver::run(const RunState& run_state) {
+  Impl& s = *impl_;
+  std::function<void()> arm;
+  arm = [&] {
+    s.socket.async_receive_from(
+        asio::buffer(s.buffer), s.sender, [&](const boost::system::error_code& ec, std::size_t n) {
+          if (ec) return;
+          if (s.allowed && s.sender.address() != *s.allowed) {
+            counters_.foreign_source.fetch_add(1, std::memory_order_relaxed);
+          } else {
+            handle_datagram(std::string_view(s.buffer.data(), n), steady_seconds());
+          }
+          arm();
+        });
+  };
+  arm();
+  while (!run_state.stopping()) {
+    s.io.run_for(std::chrono::milliseconds(100));
+    if (s.io.stopped()) s.io.restart();
+  }
+  boost::system::error_code ignored;
+  s.socket.cancel(ignored);
+  s.io.restart();
+  s.io.poll();
+}
+
+}  // namespace sightline::daemon

@@ -1,0 +1,17 @@
+# The daemon runtime needs Boost, libsystemd and sockets: not part of a core-only build.
+if(SIGHTLINE_CORE_ONLY)
+  return()
+endif()
+
+sightline_test(daemon_runtime_test
+  SOURCES
+    drop_oldest_queue_test.cpp
+    seqlock_test.cpp
+    statsd_test.cpp
+    systemd_notifier_test.cpp
+    rt_setup_test.cpp
+    signal_waiter_test.cpp
+    cycle_stats_test.cpp
+    rotating_file_test.cpp
+    odometry_receiver_test.cpp
+  LIBS sightline::sightline_daemon_runtime)
