@@ -24,6 +24,7 @@ include(cmake/SightlineTargets.cmake)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 
 add_subdirectory(src/core)
+add_subdirectory(src/sim)
 if(NOT SIGHTLINE_CORE_ONLY)
   add_subdirectory(src/config)
   add_subdirectory(drivers)

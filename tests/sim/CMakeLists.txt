@@ -1,0 +1,12 @@
+sightline_test(sim_ray_caster_test
+  SOURCES ray_caster_test.cpp
+  LIBS sightline::sightline_sim)
+sightline_test(sim_encoder_test
+  SOURCES vlp16_encoder_test.cpp
+  LIBS sightline::sightline_sim)
+sightline_test(sim_scene_test
+  SOURCES scene_test.cpp trajectory_test.cpp
+  LIBS sightline::sightline_sim)
+sightline_test(sim_mission_test
+  SOURCES lidar_simulator_test.cpp
+  LIBS sightline::sightline_sim)
