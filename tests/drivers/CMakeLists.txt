@@ -1,0 +1,6 @@
+sightline_test(pcap_reader_test
+  SOURCES pcap_reader_test.cpp
+  LIBS sightline::sightline_pcap)
+sightline_test(udp_source_test
+  SOURCES udp_source_test.cpp
+  LIBS sightline::sightline_udp)

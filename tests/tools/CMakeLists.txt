@@ -1,0 +1,2 @@
+sightline_test(decode_cli_test SOURCES decode_cli_test.cpp)
+add_dependencies(decode_cli_test sightline)
