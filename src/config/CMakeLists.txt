@@ -5,4 +5,10 @@ sightline_library(sightline_config
     config_reader.cpp
     sensor_config.cpp
     sightline_config.cpp
+    daemon_config.cpp
   PUBLIC_DEPS sightline::sightline_velodyne yaml-cpp)
+
+# PTZ head profiles (config/heads/*.yaml).
+sightline_library(sightline_head_config
+  SOURCES head_config.cpp
+  PUBLIC_DEPS sightline::sightline_config sightline::sightline_ptz)

@@ -5,6 +5,7 @@ namespace sightline::config {
 SightlineConfig parse_config(Section root) {
   SightlineConfig c;
   c.sensor = parse_sensor_config(root.child("sensor"));
+  c.daemon = parse_daemon_config(root);
   root.finish();
   return c;
 }

@@ -1,7 +1,10 @@
 # sightlined: the long-running service. The runtime pieces (queues, metrics, systemd, RT set-up,
-# signals, outputs, odometry over UDP) form a library so tests can exercise each one alone.
+# signals, outputs, odometry over UDP) form a library so tests can exercise each one alone; the
+# application library wires them into threads; main.cpp is only the command line.
 find_package(Boost 1.74 REQUIRED)
 find_package(fmt REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBSYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 find_package(Threads REQUIRED)
@@ -18,3 +21,25 @@ sightline_library(sightline_daemon_runtime
     odometry_receiver.cpp
   PUBLIC_DEPS Boost::headers fmt::fmt Threads::Threads
   PRIVATE_DEPS PkgConfig::LIBSYSTEMD)
+
+sightline_library(sightline_daemon_app
+  SOURCES
+    realtime_loop.cpp
+    packet_sources.cpp
+    replay_odometry.cpp
+    output_writer.cpp
+    health_report.cpp
+    daemon_app.cpp
+    effective_config.cpp
+  PUBLIC_DEPS
+    sightline::sightline_daemon_runtime
+    sightline::sightline_velodyne
+    sightline::sightline_config
+    sightline::sightline_pcap
+    sightline::sightline_udp
+    spdlog::spdlog)
+
+add_executable(sightlined main.cpp)
+target_link_libraries(sightlined PRIVATE sightline::sightline_daemon_app CLI11::CLI11)
+sightline_target_defaults(sightlined)
+install(TARGETS sightlined RUNTIME DESTINATION sbin)

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "sightline/config/daemon_config.hpp"
 #include "sightline/config/sensor_config.hpp"
 
 namespace sightline::config {
@@ -10,6 +11,7 @@ namespace sightline::config {
 struct SightlineConfig {
   std::string source;  // file it was read from
   SensorConfig sensor;
+  DaemonConfig daemon;  // threads, outputs, metrics, odometry_udp
 };
 
 // Throws ConfigError naming file, line and key for any invalid or unknown key.

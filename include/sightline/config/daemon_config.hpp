@@ -1,0 +1,69 @@
+#pragma once
+// The daemon's own sections: `threads:` (RT priorities, CPU sets, queue sizes, loop period),
+// `outputs:` (files rotated by size, base-station datagrams), `metrics:` (StatsD) and
+// `odometry_udp:` (live poses as TUM lines in UDP datagrams).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "sightline/config/config_reader.hpp"
+
+namespace sightline::config {
+
+struct ThreadConfig {
+  int fifo_priority = 0;  // 0: normal scheduler
+  std::vector<int> cpus;  // empty: any CPU
+};
+
+struct ThreadsConfig {
+  ThreadConfig receiver{40, {}};
+  ThreadConfig odometry{30, {}};
+  ThreadConfig realtime{45, {}};
+  ThreadConfig ptz{20, {}};
+  ThreadConfig output{0, {}};
+  ThreadConfig metrics{0, {}};
+  bool lock_memory = true;
+  std::uint32_t prefault_stack_kib = 512;
+  std::uint32_t cycle_us = 5000;  // real-time loop period
+  std::uint32_t packet_queue = 4096;
+  std::uint32_t pose_queue = 1024;
+  std::uint32_t output_queue = 1024;
+  double ready_timeout_s = 5.0;  // READY=1 after the first packet or this long
+};
+
+struct OutputsConfig {
+  std::string folder = "/var/lib/sightline";
+  std::uint64_t max_file_bytes = 16ULL << 20;
+  int keep_files = 5;
+  std::string udp_target;  // HOST:PORT of the base station; empty: no datagrams
+};
+
+struct MetricsConfig {
+  bool enabled = true;
+  std::string target = "127.0.0.1:8125";
+  double interval_s = 1.0;
+  std::string prefix = "sightline";
+  std::string tags;  // DogStatsD tags on every line, "k:v,k2:v2"
+  std::uint32_t datagram_limit_bytes = 1432;
+};
+
+struct OdometryUdpConfig {
+  bool enabled = true;  // live mode only; a replay reads --odom
+  std::string bind_address = "0.0.0.0";
+  std::uint16_t port = 9870;
+  std::string allowed_source;
+  double replay_lookahead_s = 1.0;  // replay: poses are released this far ahead of the packets
+};
+
+struct DaemonConfig {
+  ThreadsConfig threads;
+  OutputsConfig outputs;
+  MetricsConfig metrics;
+  OdometryUdpConfig odometry_udp;
+};
+
+// Reads the four sections from the document root (each may be absent: defaults).
+DaemonConfig parse_daemon_config(Section& root);
+
+}  // namespace sightline::config

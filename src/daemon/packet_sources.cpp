@@ -1,0 +1,128 @@
+#include "sightline/daemon/packet_sources.hpp"
+
+#include <algorithm>
+#include <cstring>
+#include <thread>
+
+#include "sightline/drivers/pcap_reader.hpp"
+#include "sightline/drivers/udp_source.hpp"
+
+namespace sightline::daemon {
+
+void ReplayClock::start(double first_record_s) {
+  first_record_s_ = first_record_s;
+  start_wall_ = std::chrono::steady_clock::now();
+  started_.store(true, std::memory_order_release);
+}
+
+double ReplayClock::now_record_s() const {
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_wall_).count();
+  return first_record_s_ + wall * speed_;
+}
+
+std::chrono::steady_clock::time_point ReplayClock::due(double record_s) const {
+  const double wall_s = (record_s - first_record_s_) / speed_;
+  return start_wall_ + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                           std::chrono::duration<double>(std::max(0.0, wall_s)));
+}
+
+namespace {
+
+void fill_slot(PacketSlot& slot, const drivers::UdpDatagram& d, std::uint32_t index) {
+  slot.time_s = d.time_s;
+  slot.dst_port = d.dst_port;
+  slot.index = index;
+  // A payload longer than any Velodyne packet is marked by its true size (capped at 0xFFFF) so
+  // the loop counts it as malformed; only the first kMaxBytes are copied.
+  slot.size = static_cast<std::uint16_t>(std::min<std::size_t>(d.payload.size(), 0xFFFF));
+  const std::size_t n = std::min(d.payload.size(), PacketSlot::kMaxBytes);
+  std::memcpy(slot.bytes.data(), d.payload.data(), n);
+}
+
+class ReplaySource : public PacketSource {
+ public:
+  ReplaySource(const std::string& path, std::uint16_t data_port, ReplayClock& clock)
+      : reader_(path), data_port_(data_port), clock_(clock) {}
+
+  const char* kind() const override { return "replay"; }
+
+  void run(DropOldestQueue<PacketSlot>& queue, ReceiverCounters& counters,
+           const RunState& run_state) override {
+    drivers::UdpDatagram d;
+    std::uint32_t data_index = 0;
+    while (!run_state.stopping() && reader_.next(d)) {
+      if (!clock_.started()) clock_.start(d.time_s);
+      // Sleep in short steps so a stop request is honoured promptly even at slow speeds.
+      const auto due = clock_.due(d.time_s);
+      while (!run_state.stopping() && std::chrono::steady_clock::now() < due) {
+        std::this_thread::sleep_until(
+            std::min(due, std::chrono::steady_clock::now() + std::chrono::milliseconds(50)));
+      }
+      const bool is_data = d.dst_port == data_port_;
+      fill_slot(slot_, d, data_index);
+      if (is_data) ++data_index;
+      counters.datagrams.fetch_add(1, std::memory_order_relaxed);
+      if (is_data) counters.data_datagrams.fetch_add(1, std::memory_order_relaxed);
+      if (!queue.push(slot_)) counters.queue_rejected.fetch_add(1, std::memory_order_relaxed);
+    }
+    counters.source_done.store(true, std::memory_order_release);
+  }
+
+  std::uint64_t malformed_datagrams() const override {
+    const auto& c = reader_.counters();
+    return c.truncated + c.fragments;
+  }
+
+ private:
+  drivers::PcapReader reader_;
+  std::uint16_t data_port_;
+  ReplayClock& clock_;
+  PacketSlot slot_;
+};
+
+class LiveSource : public PacketSource {
+ public:
+  LiveSource(const drivers::UdpSourceOptions& options, std::uint16_t data_port)
+      : source_(options), data_port_(data_port) {}
+
+  const char* kind() const override { return "live"; }
+
+  void run(DropOldestQueue<PacketSlot>& queue, ReceiverCounters& counters,
+           const RunState& run_state) override {
+    std::uint32_t data_index = 0;
+    while (!run_state.stopping()) {
+      source_.receive(std::chrono::milliseconds(100), [&](const drivers::UdpDatagram& d) {
+        const bool is_data = d.dst_port == source_.data_port();
+        fill_slot(slot_, d, data_index);
+        // The loop tells ports apart by the configured numbers.
+        slot_.dst_port = is_data ? data_port_ : d.dst_port;
+        if (is_data) ++data_index;
+        counters.datagrams.fetch_add(1, std::memory_order_relaxed);
+        if (is_data) counters.data_datagrams.fetch_add(1, std::memory_order_relaxed);
+        if (!queue.push(slot_)) counters.queue_rejected.fetch_add(1, std::memory_order_relaxed);
+      });
+    }
+  }
+
+  std::uint64_t malformed_datagrams() const override { return source_.counters().truncated; }
+
+ private:
+  drivers::UdpSource source_;
+  std::uint16_t data_port_;
+  PacketSlot slot_;
+};
+
+}  // namespace
+
+std::unique_ptr<PacketSource> make_replay_source(const std::string& pcap_path,
+                                                 std::uint16_t data_port, ReplayClock& clock) {
+  return std::make_unique<ReplaySource>(pcap_path, data_port, clock);
+}
+
+std::unique_ptr<PacketSource> make_live_source(const drivers::UdpSourceOptions& options,
+                                               std::uint16_t data_port) {
+  return std::make_unique<LiveSource>(options, data_port);
+}
+
+}  // namespace sightline::daemon

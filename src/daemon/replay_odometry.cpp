@@ -1,0 +1,60 @@
+#include "sightline/daemon/replay_odometry.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <fstream>
+#include <stdexcept>
+#include <thread>
+
+#include "sightline/daemon/tum_line.hpp"
+
+namespace sightline::daemon {
+
+ReplayOdometry::ReplayOdometry(const std::string& tum_path, double lookahead_s)
+    : lookahead_s_(lookahead_s) {
+  std::ifstream in(tum_path);
+  if (!in) {
+    throw std::runtime_error(fmt::format(
+        "{}: cannot open the odometry file (pass --odom with a TUM trajectory)", tum_path));
+  }
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    PoseSample pose;
+    const char* why = "";
+    const TumLine kind = parse_tum_line(line, pose, &why);
+    if (kind == TumLine::kSkip) continue;
+    if (kind == TumLine::kMalformed) {
+      throw std::runtime_error(fmt::format("{}:{}: {}", tum_path, number, why));
+    }
+    if (!poses_.empty() && pose.t_s <= poses_.back().t_s) {
+      throw std::runtime_error(
+          fmt::format("{}:{}: time {:.6f} does not increase", tum_path, number, pose.t_s));
+    }
+    poses_.push_back(pose);
+  }
+  if (poses_.empty()) throw std::runtime_error(tum_path + ": holds no poses");
+}
+
+void ReplayOdometry::run(const ReplayClock& clock, LatestPose& latest,
+                         DropOldestQueue<PoseSample>& queue, const RunState& run_state) {
+  std::size_t next = 0;
+  while (!run_state.stopping()) {
+    if (clock.started()) {
+      const double horizon = clock.now_record_s() + lookahead_s_;
+      const double now_s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+              .count();
+      while (next < poses_.size() && poses_[next].t_s <= horizon) {
+        PoseSample p = poses_[next++];
+        p.received_s = now_s;
+        latest.store(p);
+        queue.push(p);
+        released_.fetch_add(1, std::memory_order_relaxed);
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+}
+
+}  // namespace sightline::daemon
