@@ -12,3 +12,11 @@ sightline_library(sightline_udp
   SOURCES src/udp_source.cpp
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
   PUBLIC_DEPS Boost::headers)
+
+# PTZ heads: libserial serial link, VISCA over IP (Boost.Asio), the head driver.
+pkg_check_modules(LIBSERIAL REQUIRED IMPORTED_TARGET libserial)
+sightline_library(sightline_ptz_drivers
+  SOURCES src/serial_port.cpp src/head_driver.cpp src/head_driver_moves.cpp
+  INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PUBLIC_DEPS sightline::sightline_ptz
+  PRIVATE_DEPS PkgConfig::LIBSERIAL)

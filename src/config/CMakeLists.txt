@@ -8,3 +8,7 @@ sightline_library(sightline_config
     daemon_config.cpp
   PUBLIC_DEPS sightline::sightline_velodyne yaml-cpp)
 
+# PTZ head profiles (config/heads/*.yaml).
+sightline_library(sightline_head_config
+  SOURCES head_config.cpp
+  PUBLIC_DEPS sightline::sightline_config sightline::sightline_ptz)

@@ -17,3 +17,12 @@ target_link_libraries(sightline PRIVATE
   fmt::fmt)
 sightline_target_defaults(sightline)
 install(TARGETS sightline RUNTIME DESTINATION bin)
+
+# The simulated PTZ head behind a pty: `sightline ptz-sim` and the serial integration tests.
+find_package(Threads REQUIRED)
+sightline_library(sightline_ptz_sim
+  SOURCES ptz_sim_head.cpp ptz_sim_pty.cpp
+  INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}
+  PUBLIC_DEPS sightline::sightline_ptz Threads::Threads)
+target_sources(sightline PRIVATE ptz_sim_command.cpp)
+target_link_libraries(sightline PRIVATE sightline::sightline_ptz_sim sightline::sightline_head_config)

@@ -2,3 +2,7 @@ sightline_test(visca_codec_test SOURCES visca_codec_test.cpp visca_stream_test.c
   LIBS sightline::sightline_ptz)
 sightline_test(pelco_codec_test SOURCES pelco_codec_test.cpp LIBS sightline::sightline_ptz)
 sightline_test(head_model_test SOURCES head_model_test.cpp LIBS sightline::sightline_ptz)
+sightline_test(simulated_head_test SOURCES simulated_head_test.cpp LIBS sightline::sightline_ptz_sim)
+sightline_test(serial_head_test SOURCES serial_head_test.cpp
+  LIBS sightline::sightline_ptz_sim sightline::sightline_ptz_drivers)
+sightline_test(head_config_test SOURCES head_config_test.cpp LIBS sightline::sightline_head_config)

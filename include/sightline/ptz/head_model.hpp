@@ -59,6 +59,7 @@ struct HeadModel {
   double move_timeout_s = 5.0;
   double pan_tolerance_deg = 0.5;
   double tilt_tolerance_deg = 0.5;
+  double zoom_tolerance = 16.0;  // protocol zoom units
 
   Eigen::Isometry3d T_lidar_ptz = Eigen::Isometry3d::Identity();  // p_lidar = T * p_ptz
 };

@@ -116,5 +116,7 @@ ViscaFrame visca_ack(std::uint8_t camera, std::uint8_t socket);
 ViscaFrame visca_completion(std::uint8_t camera, std::uint8_t socket,
                             std::span<const std::uint8_t> data = {});
 ViscaFrame visca_error_reply(std::uint8_t camera, std::uint8_t socket, ViscaError error);
+// 88 30 0x FF: x = the address the next camera on the chain would take.
+ViscaFrame visca_address_set_reply(std::uint8_t next_address);
 
 }  // namespace sightline::ptz

@@ -174,4 +174,8 @@ ViscaFrame visca_error_reply(std::uint8_t camera, std::uint8_t socket, ViscaErro
       .done();
 }
 
+ViscaFrame visca_address_set_reply(std::uint8_t next_address) {
+  return FrameBuilder{}.add(0x88).add(0x30).add(next_address & 0x0F).done();
+}
+
 }  // namespace sightline::ptz

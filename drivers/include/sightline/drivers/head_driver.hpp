@@ -1,0 +1,95 @@
+#pragma once
+// Commands a PTZ head over a ByteLink and confirms where it went. VISCA: AbsolutePosition and
+// Zoom Direct, ACK per command, Completions matched by socket (they can arrive out of order),
+// then Pan-tiltPosInq / ZoomPosInq for the pose actually reached. Pelco-D has no ACK: set the
+// three positions, then poll the position queries until the head is within tolerance. Either
+// way the result carries the ACHIEVED pose, which is what the planner must record.
+
+#include <chrono>
+#include <cstdint>
+
+#include "sightline/drivers/byte_link.hpp"
+#include "sightline/ptz/head_model.hpp"
+#include "sightline/ptz/pelco_codec.hpp"
+#include "sightline/ptz/visca_stream.hpp"
+#include "sightline/ptz/waypoint_math.hpp"
+
+namespace sightline::drivers {
+
+struct HeadDriverTiming {
+  std::chrono::milliseconds reply_timeout{200};  // ACK / inquiry answer
+  int max_retries = 2;                           // resends after a reply timeout
+  std::chrono::milliseconds poll_interval{20};   // Pelco-D position polling
+};
+
+enum class MoveStatus : std::uint8_t {
+  kArrived,     // confirmed within tolerance
+  kNotArrived,  // completed or timed out, but the reported pose is off target
+  kTimeout,     // no ACK / no answer after the retries
+  kErrorReply,  // the head refused the command (see `error`)
+  kLinkDown,    // the device is gone; the link keeps trying to reconnect
+  kOutOfRange,  // the target is outside the head model's limits
+};
+const char* move_status_name(MoveStatus status);
+
+struct MoveResult {
+  MoveStatus status = MoveStatus::kTimeout;
+  ptz::PtzPose achieved;  // valid when pose_valid
+  bool pose_valid = false;
+  ptz::ViscaError error = ptz::ViscaError::kNone;
+  int attempts = 0;
+  double elapsed_s = 0.0;
+};
+
+struct HeadDriverCounters {
+  std::uint64_t moves = 0;
+  std::uint64_t arrived = 0;
+  std::uint64_t timeouts = 0;
+  std::uint64_t retries = 0;
+  std::uint64_t error_replies = 0;
+  std::uint64_t link_down = 0;
+};
+
+class HeadDriver {
+ public:
+  HeadDriver(const ptz::HeadModel& model, ByteLink& link, HeadDriverTiming timing = {});
+
+  // VISCA: IF_Clear, so a head left busy by a previous run accepts commands. True if answered.
+  bool initialise();
+  MoveResult move_to(const ptz::PtzPose& target);
+  // Asks the head where it is now.
+  bool query_pose(ptz::PtzPose& pose);
+
+  const HeadDriverCounters& counters() const { return counters_; }
+  LinkStatus link_status() const { return link_.status(); }
+
+ private:
+  enum class Wait : std::uint8_t { kGot, kTimeout, kLinkDown };
+  Wait next_visca_reply(ptz::ViscaReply& reply, std::chrono::steady_clock::time_point deadline);
+  Wait next_pelco_reply(ptz::PelcoFrame& frame, std::chrono::steady_clock::time_point deadline);
+  // Sends a VISCA command and waits for its ACK (or error), resending on timeout.
+  Wait visca_command(const ptz::ViscaFrame& frame, ptz::ViscaReply& reply, int& attempts);
+  // Sends an inquiry and waits for its answer of `data_size` bytes, resending on timeout.
+  Wait visca_inquiry(const ptz::ViscaFrame& frame, std::size_t data_size, ptz::ViscaReply& reply);
+  void start_exchange();
+  bool pelco_query(ptz::PelcoAxis axis, std::uint16_t& value);
+  MoveResult move_visca(const ptz::PtzPose& target);
+  MoveResult move_pelco(const ptz::PtzPose& target);
+  bool query_visca(ptz::PtzPose& pose);
+  bool query_pelco(ptz::PtzPose& pose);
+  bool within_tolerance(const ptz::PtzPose& a, const ptz::PtzPose& b) const;
+  MoveResult finish(MoveResult result, std::chrono::steady_clock::time_point start);
+
+  ptz::HeadModel model_;
+  ByteLink& link_;
+  HeadDriverTiming timing_;
+  ptz::ViscaReplyStream visca_in_;
+  ptz::PelcoFrameStream pelco_in_;
+  std::uint8_t buffer_[64] = {};
+  std::span<const std::uint8_t> pending_;  // received, not yet parsed
+  std::uint8_t completed_ = 0;             // bit s: a Completion for socket s arrived
+  std::uint8_t failed_ = 0;                // bit s: an error reply for socket s arrived
+  HeadDriverCounters counters_;
+};
+
+}  // namespace sightline::drivers

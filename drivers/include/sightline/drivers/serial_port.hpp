@@ -1,0 +1,59 @@
+#pragma once
+// A serial line to a PTZ head through libserial (RS-232, or RS-485 through a USB adapter), with
+// read timeouts and reconnection with exponential backoff: USB adapters disappear when a cable
+// is knocked, and come back, often under a udev symlink such as /dev/ttyPTZ.
+
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "sightline/drivers/byte_link.hpp"
+
+namespace LibSerial {
+class SerialPort;
+}
+
+namespace sightline::drivers {
+
+enum class SerialParity : std::uint8_t { kNone, kEven, kOdd };
+
+struct SerialSettings {
+  std::string device = "/dev/ttyUSB0";
+  int baud = 9600;  // VISCA 9600 or 38400; Pelco-D usually 2400..9600
+  SerialParity parity = SerialParity::kNone;
+  int stop_bits = 1;
+  std::chrono::milliseconds reconnect_initial{100};
+  std::chrono::milliseconds reconnect_max{5000};
+};
+
+// True for the baud rates libserial can set.
+bool serial_baud_supported(int baud);
+
+class SerialLink final : public ByteLink {
+ public:
+  explicit SerialLink(SerialSettings settings);
+  ~SerialLink() override;
+
+  // Opens now (if the backoff allows). The link also reopens by itself on send/receive.
+  bool open();
+  void close();
+
+  bool send(std::span<const std::uint8_t> message) override;
+  std::size_t receive(std::span<std::uint8_t> buffer, std::chrono::milliseconds timeout) override;
+  void discard_input() override;
+  bool connected() const override;
+  LinkStatus status() const override { return status_; }
+  const SerialSettings& settings() const { return settings_; }
+
+ private:
+  bool ensure_open();
+  void lost(const std::string& why);
+
+  SerialSettings settings_;
+  std::unique_ptr<LibSerial::SerialPort> port_;
+  LinkStatus status_;
+  std::chrono::milliseconds backoff_;
+  std::chrono::steady_clock::time_point next_attempt_{};
+};
+
+}  // namespace sightline::drivers

@@ -1,0 +1,202 @@
+#include "sightline/drivers/head_driver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+namespace sightline::drivers {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using namespace sightline::ptz;
+
+std::chrono::milliseconds ms_until(Clock::time_point deadline) {
+  const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - Clock::now());
+  return std::max(left, std::chrono::milliseconds(0));
+}
+
+std::uint8_t bit(std::uint8_t socket) {
+  return static_cast<std::uint8_t>(1U << (socket & 7));
+}
+
+}  // namespace
+
+const char* move_status_name(MoveStatus status) {
+  switch (status) {
+    case MoveStatus::kArrived:
+      return "arrived";
+    case MoveStatus::kNotArrived:
+      return "not arrived";
+    case MoveStatus::kTimeout:
+      return "timeout";
+    case MoveStatus::kErrorReply:
+      return "error reply";
+    case MoveStatus::kLinkDown:
+      return "link down";
+    case MoveStatus::kOutOfRange:
+      return "out of range";
+  }
+  return "unknown";
+}
+
+HeadDriver::HeadDriver(const HeadModel& model, ByteLink& link, HeadDriverTiming timing)
+    : model_(model), link_(link), timing_(timing) {}
+
+HeadDriver::Wait HeadDriver::next_visca_reply(ViscaReply& reply, Clock::time_point deadline) {
+  for (;;) {
+    if (visca_in_.next(pending_, reply)) {
+      if (reply.kind == ViscaReplyKind::kCompletion && reply.socket != 0) {
+        completed_ |= bit(reply.socket);
+      }
+      if (reply.kind == ViscaReplyKind::kError && reply.socket != 0) {
+        failed_ |= bit(reply.socket);
+      }
+      return Wait::kGot;
+    }
+    if (Clock::now() >= deadline) return Wait::kTimeout;
+    const std::size_t n =
+        link_.receive(buffer_, std::min(ms_until(deadline), std::chrono::milliseconds(50)));
+    if (n > 0) {
+      pending_ = {buffer_, n};
+    } else if (!link_.connected()) {
+      return Wait::kLinkDown;
+    }
+  }
+}
+
+HeadDriver::Wait HeadDriver::next_pelco_reply(PelcoFrame& frame, Clock::time_point deadline) {
+  for (;;) {
+    if (pelco_in_.next(pending_, frame)) return Wait::kGot;
+    if (Clock::now() >= deadline) return Wait::kTimeout;
+    const std::size_t n =
+        link_.receive(buffer_, std::min(ms_until(deadline), std::chrono::milliseconds(50)));
+    if (n > 0) {
+      pending_ = {buffer_, n};
+    } else if (!link_.connected()) {
+      return Wait::kLinkDown;
+    }
+  }
+}
+
+void HeadDriver::start_exchange() {
+  // Whatever is still queued answers a command we gave up on: drop it.
+  link_.discard_input();
+  pending_ = {};
+  visca_in_.reset();
+  pelco_in_.reset();
+}
+
+HeadDriver::Wait HeadDriver::visca_command(const ViscaFrame& frame, ViscaReply& reply,
+                                           int& attempts) {
+  for (int attempt = 0; attempt <= timing_.max_retries; ++attempt) {
+    if (attempt > 0) ++counters_.retries;
+    ++attempts;
+    if (!link_.send(frame.bytes())) return Wait::kLinkDown;
+    const auto deadline = Clock::now() + timing_.reply_timeout;
+    for (;;) {
+      const Wait w = next_visca_reply(reply, deadline);
+      if (w == Wait::kLinkDown) return w;
+      if (w == Wait::kTimeout) break;
+      if (reply.camera != model_.address) continue;
+      if (reply.kind == ViscaReplyKind::kAck) {
+        // A Completion for this socket seen before its ACK belonged to an older command.
+        completed_ &= static_cast<std::uint8_t>(~bit(reply.socket));
+        failed_ &= static_cast<std::uint8_t>(~bit(reply.socket));
+        return Wait::kGot;
+      }
+      if (reply.kind == ViscaReplyKind::kError) return Wait::kGot;
+      if (reply.kind == ViscaReplyKind::kCompletion && reply.socket == 0 &&
+          reply.payload_size == 0) {
+        return Wait::kGot;  // IF_Clear answers with a bare Completion
+      }
+    }
+  }
+  return Wait::kTimeout;
+}
+
+HeadDriver::Wait HeadDriver::visca_inquiry(const ViscaFrame& frame, std::size_t data_size,
+                                           ViscaReply& reply) {
+  for (int attempt = 0; attempt <= timing_.max_retries; ++attempt) {
+    if (attempt > 0) ++counters_.retries;
+    if (!link_.send(frame.bytes())) return Wait::kLinkDown;
+    const auto deadline = Clock::now() + timing_.reply_timeout;
+    for (;;) {
+      const Wait w = next_visca_reply(reply, deadline);
+      if (w == Wait::kLinkDown) return w;
+      if (w == Wait::kTimeout) break;
+      if (reply.camera != model_.address) continue;
+      if (reply.kind == ViscaReplyKind::kCompletion && reply.socket == 0 &&
+          reply.payload_size == data_size) {
+        return Wait::kGot;
+      }
+      if (reply.kind == ViscaReplyKind::kError && reply.socket == 0) return Wait::kGot;
+    }
+  }
+  return Wait::kTimeout;
+}
+
+bool HeadDriver::initialise() {
+  start_exchange();
+  if (model_.protocol != HeadProtocol::kVisca) {
+    PtzPose pose;
+    return query_pelco(pose);  // Pelco-D has no reset handshake: a position answer will do
+  }
+  ViscaReply reply;
+  int attempts = 0;
+  return visca_command(visca_if_clear(model_.address), reply, attempts) == Wait::kGot &&
+         reply.kind == ViscaReplyKind::kCompletion;
+}
+
+bool HeadDriver::within_tolerance(const PtzPose& a, const PtzPose& b) const {
+  double dpan = std::fmod(std::abs(a.pan_deg - b.pan_deg), 360.0);
+  dpan = std::min(dpan, 360.0 - dpan);
+  return dpan <= model_.pan_tolerance_deg &&
+         std::abs(a.tilt_deg - b.tilt_deg) <= model_.tilt_tolerance_deg &&
+         std::abs(a.zoom - b.zoom) <= model_.zoom_tolerance;
+}
+
+MoveResult HeadDriver::finish(MoveResult r, Clock::time_point start) {
+  r.elapsed_s = std::chrono::duration<double>(Clock::now() - start).count();
+  switch (r.status) {
+    case MoveStatus::kArrived:
+      ++counters_.arrived;
+      break;
+    case MoveStatus::kTimeout:
+      ++counters_.timeouts;
+      break;
+    case MoveStatus::kErrorReply:
+      ++counters_.error_replies;
+      break;
+    case MoveStatus::kLinkDown:
+      ++counters_.link_down;
+      break;
+    case MoveStatus::kNotArrived:
+    case MoveStatus::kOutOfRange:
+      break;
+  }
+  return r;
+}
+
+MoveResult HeadDriver::move_to(const PtzPose& target) {
+  ++counters_.moves;
+  const auto start = Clock::now();
+  MoveResult r;
+  if (target.pan_deg < model_.pan_min_deg || target.pan_deg > model_.pan_max_deg ||
+      target.tilt_deg < model_.tilt_min_deg || target.tilt_deg > model_.tilt_max_deg ||
+      target.zoom < model_.zoom_min || target.zoom > model_.zoom_max) {
+    r.status = MoveStatus::kOutOfRange;
+    return finish(r, start);
+  }
+  r = model_.protocol == HeadProtocol::kVisca ? move_visca(target) : move_pelco(target);
+  if (r.status == MoveStatus::kArrived && model_.settle_time_s > 0.0) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(model_.settle_time_s));
+  }
+  return finish(r, start);
+}
+
+bool HeadDriver::query_pose(PtzPose& pose) {
+  start_exchange();
+  return model_.protocol == HeadProtocol::kVisca ? query_visca(pose) : query_pelco(pose);
+}
+
+}  // namespace sightline::drivers

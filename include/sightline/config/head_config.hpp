@@ -1,0 +1,36 @@
+#pragma once
+// A PTZ head profile (config/heads/*.yaml): protocol, link, limits, units, speeds, the zoom to
+// field-of-view table and the mounting transform T_lidar_ptz.
+
+#include <string>
+
+#include "sightline/config/config_reader.hpp"
+#include "sightline/ptz/head_model.hpp"
+
+namespace sightline::config {
+
+struct HeadLinkConfig {
+  std::string transport = "serial";  // serial | visca-ip
+  std::string device = "/dev/ttyUSB0";
+  int baud = 9600;
+  std::string parity = "none";  // none | even | odd
+  int stop_bits = 1;
+  std::string host = "192.168.0.100";  // VISCA over IP
+  int port = 52381;
+  int reply_timeout_ms = 200;
+  int max_retries = 2;
+  int reconnect_initial_ms = 100;
+  int reconnect_max_ms = 5000;
+};
+
+struct HeadConfig {
+  std::string name;
+  ptz::HeadModel model;
+  HeadLinkConfig link;
+};
+
+// Throws ConfigError naming file, line and key.
+HeadConfig parse_head_config(Section section);
+HeadConfig load_head_config(const std::string& file);
+
+}  // namespace sightline::config
