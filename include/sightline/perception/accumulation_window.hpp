@@ -1,0 +1,68 @@
+#pragma once
+// The sliding window of the last N_c admitted scans, stored in the world frame (each point
+// deskewed by its own firing time when deskew is on), and its transform into a LiDAR frame.
+
+#include <cstdint>
+#include <vector>
+
+#include "sightline/perception/cloud.hpp"
+#include "sightline/perception/perception_options.hpp"
+#include "sightline/perception/pose.hpp"
+#include "sightline/perception/pose_buffer.hpp"
+#include "sightline/velodyne/scan.hpp"
+
+namespace sightline::perception {
+
+enum class Admission {
+  kAdmitted,
+  kNotMoved,  // moved less than d_min and turned less than theta_min since the last admitted
+  kNoPose,    // odometry does not cover the scan (outside the span or across a gap)
+  kEmptyScan,
+};
+
+const char* to_string(Admission admission);
+
+struct AccumulationCounters {
+  std::uint64_t scans_offered = 0;
+  std::uint64_t scans_admitted = 0;
+  std::uint64_t scans_not_moved = 0;
+  std::uint64_t scans_without_pose = 0;
+  std::uint64_t points_without_pose = 0;  // deskew: this point's own time is not covered
+  std::uint64_t points_over_capacity = 0;
+};
+
+class AccumulationWindow {
+ public:
+  explicit AccumulationWindow(const AccumulationOptions& options);
+
+  // Admits the scan if the robot moved enough; `scan_pose` is the pose at the scan's end time.
+  Admission offer(const Scan& scan, const PoseBuffer& poses, TimedPose& scan_pose);
+  // Writes every point of the window into `lidar` (the inverse of `frame_pose`) into `out`.
+  void transform_into(const TimedPose& frame_pose, Cloud& out) const;
+
+  std::uint32_t scans() const { return filled_; }
+  std::size_t points() const;
+  std::size_t capacity_points() const {
+    return static_cast<std::size_t>(options_.window_scans) * options_.max_points_per_scan;
+  }
+  const AccumulationCounters& counters() const { return counters_; }
+  const TimedPose& last_admitted() const { return last_admitted_; }
+  std::size_t memory_bytes() const { return capacity_points() * sizeof(CloudPoint); }
+
+ private:
+  struct Slot {
+    std::uint32_t first = 0;  // offset of this slot's points in points_
+    std::uint32_t count = 0;
+  };
+
+  AccumulationOptions options_;
+  std::vector<CloudPoint> points_;  // world frame, window_scans slots of max_points_per_scan
+  std::vector<Slot> slots_;
+  std::uint32_t next_slot_ = 0;
+  std::uint32_t filled_ = 0;
+  bool have_admitted_ = false;
+  TimedPose last_admitted_;
+  AccumulationCounters counters_;
+};
+
+}  // namespace sightline::perception

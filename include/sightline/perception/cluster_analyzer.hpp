@@ -1,0 +1,79 @@
+#pragma once
+// Per-cluster statistics from the label image, and the cluster filters of the paper:
+// volume of the PCA-oriented box of the cluster's points (or the LiDAR-frame axis-aligned box,
+// by config) in [V_min, V_max], point count in [n_min, n_max], and the standard deviation of
+// the unit surface normals, sqrt(1 - |mean normal|^2), above sigma (a flat wall is near 0).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <vector>
+
+#include "sightline/perception/perception_options.hpp"
+#include "sightline/perception/range_image.hpp"
+
+namespace sightline::perception {
+
+enum class RejectedBy : std::uint8_t { kNone, kVolume, kPoints, kNormals };
+const char* to_string(RejectedBy reason);  // "null", "volume", "points", "normals"
+
+// Sums from which every statistic is derived, so that merged clusters add exactly.
+struct ClusterMoments {
+  std::uint32_t points = 0;
+  std::uint32_t normals = 0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d outer = Eigen::Matrix3d::Zero();  // sum of p p^T
+  double intensity_sum = 0.0;
+  Eigen::Vector3d normal_sum = Eigen::Vector3d::Zero();
+  Eigen::Vector3f lidar_min{1e30F, 1e30F, 1e30F};
+  Eigen::Vector3f lidar_max{-1e30F, -1e30F, -1e30F};
+  Eigen::Vector3f world_min{1e30F, 1e30F, 1e30F};
+  Eigen::Vector3f world_max{-1e30F, -1e30F, -1e30F};
+  // Angular box relative to the seed column (so a cluster across 0/360 deg stays contiguous).
+  int row_min = 1 << 30;
+  int row_max = -(1 << 30);
+  int col_min = 1 << 30;  // relative to seed_col, may be negative
+  int col_max = -(1 << 30);
+  int seed_col = 0;
+
+  void add(const ClusterMoments& other, int cols);
+};
+
+struct Cluster {
+  ClusterMoments moments;
+  Eigen::Vector3f center_lidar = Eigen::Vector3f::Zero();
+  Eigen::Vector3f center_world = Eigen::Vector3f::Zero();
+  Eigen::Vector3f extent_world = Eigen::Vector3f::Zero();  // axis-aligned, world frame
+  Eigen::Vector3f obb_extent = Eigen::Vector3f::Zero();    // along the PCA axes
+  float volume_m3 = 0.0F;  // of the box named by FilterOptions::volume_box
+  float mean_intensity = 0.0F;
+  float normal_std = 0.0F;
+  float range_m = 0.0F;
+  bool passed = false;
+  RejectedBy rejected_by = RejectedBy::kNone;
+};
+
+// Derives centre, extents, intensity, normal spread and range from the moments.
+void finish_statistics(const Eigen::Isometry3f& world_from_lidar, Cluster& cluster);
+
+class ClusterAnalyzer {
+ public:
+  ClusterAnalyzer(const ProjectionOptions& projection, const LabelOptions& label,
+                  const FilterOptions& options);
+
+  // Fills clusters[0 .. cluster_count) from the labels (ids 1..cluster_count) and applies the
+  // filters (only in SegmentationMode::kFull; else every cluster passes).
+  void analyze(const RangeImage& image, const std::vector<std::int32_t>& labels,
+               const std::vector<Eigen::Vector3f>& normals, const std::vector<std::int32_t>& seeds,
+               std::uint32_t cluster_count, const Eigen::Isometry3f& world_from_lidar,
+               std::vector<Cluster>& clusters);
+
+ private:
+  FilterOptions options_;
+  SegmentationMode mode_;
+  std::vector<Eigen::Matrix3f> axes_;  // PCA axes per cluster (columns)
+  std::vector<Eigen::Vector3f> obb_min_;
+  std::vector<Eigen::Vector3f> obb_max_;
+};
+
+}  // namespace sightline::perception

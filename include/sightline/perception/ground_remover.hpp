@@ -1,0 +1,53 @@
+#pragma once
+// Ground removal after Bogoslavskyi and Stachniss (2016): per column the inclination of the
+// line between a pixel and one below it, Savitzky-Golay smoothed along the column, then a BFS
+// from flat pixels in the lowest rows over neighbours of similar inclination.
+//
+// Made robust where the reference fails:
+// - Inclination is measured against the horizontal plane of the gravity direction given by the
+//   window's pose (the sensor is tilted on a walking robot), not against the sensor's xy plane.
+// - The lower pixel is the nearest one at least min_baseline_m away (not the adjacent row):
+//   on a dense accumulated image adjacent floor rows are ~1 cm apart, so 1 cm noise would make
+//   the adjacent-row angle random.
+// - Growth is capped by an absolute inclination (walls never qualify) and by a height step
+//   relative to the horizontal distance (no jump from the floor onto a box top behind an edge),
+//   and a pixel's inclination may differ from its baseline partner's by at most max_bend_deg
+//   (the foot of a wall bends up a few degrees per row, never 2 cm over 15 cm at once).
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "sightline/perception/labels.hpp"
+#include "sightline/perception/perception_options.hpp"
+#include "sightline/perception/range_image.hpp"
+
+namespace sightline::perception {
+
+class GroundRemover {
+ public:
+  GroundRemover(const ProjectionOptions& projection, const GroundOptions& options);
+
+  // Writes label::kGround or label::kNone into every valid pixel of `labels`, label::kEmpty into
+  // the others. `up` is the unit up direction (against gravity) in the LiDAR frame.
+  std::uint32_t remove(const RangeImage& image, const Eigen::Vector3f& up,
+                       std::vector<std::int32_t>& labels);
+
+  // Smoothed inclination per pixel [rad], NaN where undefined (valid after remove()).
+  const std::vector<float>& inclination() const { return smoothed_; }
+
+ private:
+  void compute_inclination(const RangeImage& image, const Eigen::Vector3f& up);
+  void smooth_columns(int rows, int cols);
+
+  GroundOptions options_;
+  std::vector<float> raw_;
+  std::vector<float> smoothed_;
+  std::vector<float> height_;          // along `up` [m]
+  std::vector<std::int32_t> partner_;  // the pixel the inclination was measured against
+  PixelQueue queue_;
+  float coefficients_[9] = {};
+  int half_window_ = 0;
+};
+
+}  // namespace sightline::perception

@@ -1,0 +1,57 @@
+#pragma once
+// The image stages between projection and ground removal: row fill, masked Gaussian smoothing
+// and normals. Each owns its scratch buffers, sized at construction.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "sightline/perception/perception_options.hpp"
+#include "sightline/perception/range_image.hpp"
+
+namespace sightline::perception {
+
+// Fills empty pixels from the nearest valid rows above and below in the same column (linear in
+// the row index, i.e. bilinear with the column fixed), but never across a gap wider than
+// max_gap_rows or a depth discontinuity. Only measured pixels serve as anchors.
+class RowFiller {
+ public:
+  RowFiller(const ProjectionOptions& projection, const FillOptions& options);
+  std::uint32_t fill(RangeImage& image);  // returns the number of filled pixels
+
+ private:
+  FillOptions options_;
+  std::vector<int> last_valid_row_;  // per column
+};
+
+// Gaussian smoothing of range and intensity where each output is the weighted mean of the valid
+// pixels under the kernel only, so empty pixels never pull values toward zero; empty pixels stay
+// empty. Separable (exact for a masked Gaussian: numerator and weight are both separable), with
+// the columns wrapping at 360 deg. xyz is moved along its ray to the smoothed range.
+class MaskedGaussianSmoother {
+ public:
+  MaskedGaussianSmoother(const ProjectionOptions& projection, const SmoothOptions& options);
+  void smooth(RangeImage& image);
+  int radius() const { return radius_; }
+
+ private:
+  int radius_ = 0;
+  float weights_[10] = {};
+  std::vector<float> range_sum_;
+  std::vector<float> intensity_sum_;
+  std::vector<float> weight_sum_;
+};
+
+// Normal per pixel: mean of the unit cross products of the available pairs of neighbouring
+// pixels (right-up, up-left, left-down, down-right), each turned toward the sensor. Zero where
+// no pair exists. Neighbours across a depth jump are not used.
+class NormalEstimator {
+ public:
+  NormalEstimator(const ProjectionOptions& projection, const NormalOptions& options);
+  void estimate(const RangeImage& image, std::vector<Eigen::Vector3f>& normals) const;
+
+ private:
+  NormalOptions options_;
+};
+
+}  // namespace sightline::perception

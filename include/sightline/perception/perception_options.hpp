@@ -1,0 +1,116 @@
+#pragma once
+// Every tunable of the perception pipeline, with the defaults of the paper's Table 1. Every
+// buffer of the pipeline is sized from these values at construction and never grows.
+
+#include <cstdint>
+
+namespace sightline::perception {
+
+struct PoseBufferOptions {
+  std::uint32_t capacity = 4096;  // poses kept (oldest dropped first); 40 s at 100 Hz
+  double max_gap_s = 0.25;        // interpolation across a longer gap is an error
+  double unit_tolerance = 1e-3;   // | |q| - 1 | above this is a malformed pose
+};
+
+struct AccumulationOptions {
+  std::uint32_t window_scans = 10;             // N_c
+  std::uint32_t max_points_per_scan = 60'000;  // points beyond are dropped and counted
+  double min_translation_m = 0.15;             // d_min
+  double min_rotation_deg = 30.0;              // theta_min
+  double frame_rate_hz = 2.0;                  // f: how often the window becomes a frame
+  bool deskew = true;                          // transform each point by its own time
+};
+
+struct ProjectionOptions {
+  int rows = 180;
+  int cols = 1200;
+  double elevation_min_deg = -30.0;  // bottom edge of row 0
+  double elevation_max_deg = 30.0;   // top edge of the last row
+  double min_range_m = 0.3;          // closer returns (the robot itself) are ignored
+  double max_range_m = 100.0;
+};
+
+struct FillOptions {
+  bool enabled = true;
+  int max_gap_rows = 6;               // never bridge more empty rows than this
+  double max_range_ratio_jump = 0.1;  // |r_above - r_below| / min(r) above this: discontinuity
+};
+
+struct SmoothOptions {
+  bool enabled = true;
+  int kernel_size = 5;  // odd, 1..9
+  double sigma_px = 1.0;
+};
+
+struct NormalOptions {
+  double max_range_ratio_jump = 0.1;  // neighbours beyond a depth jump are not used
+};
+
+struct GroundOptions {
+  bool enabled = true;
+  double min_baseline_m = 0.15;     // row angle over at least this distance (noise robustness)
+  int max_baseline_rows = 12;       // ... but never look further down than this
+  int savitzky_golay_window = 5;    // 5, 7 or 9 (quadratic fit)
+  double start_angle_deg = 20.0;    // a seed in the lowest rows must be flatter than this
+  double max_angle_deg = 25.0;      // no ground steeper than this (stops creep into walls)
+  double max_angle_step_deg = 5.0;  // angle change between neighbouring ground pixels
+  double max_height_step_m = 0.08;  // height change between neighbouring ground pixels
+  double max_bend_deg = 8.0;        // inclination change against the baseline partner
+  int seed_rows = 8;                // seeds are searched among the lowest valid rows
+};
+
+enum class SegmentationMode : std::uint8_t { kDepth, kDepthIntensity, kFull };
+
+struct LabelOptions {
+  SegmentationMode mode = SegmentationMode::kFull;
+  double beta_min_deg = 14.0;             // beta_min
+  double intensity_min = 25.0;            // I_min
+  double intensity_jump = 60.0;           // I_n
+  std::uint32_t min_cluster_points = 10;  // smaller components are speckle, never reported
+  std::uint32_t max_clusters = 2048;      // components beyond are counted and dropped
+};
+
+enum class VolumeBox : std::uint8_t { kOriented, kAxisAligned };
+
+struct FilterOptions {
+  VolumeBox volume_box = VolumeBox::kOriented;  // PCA box of the cluster's points
+  double volume_min_m3 = 0.01;
+  double volume_max_m3 = 0.8;
+  std::uint32_t points_min = 50;
+  std::uint32_t points_max = 5000;
+  double normal_std_min = 0.01;
+};
+
+struct MergeOptions {
+  bool enabled = true;
+  double fov_wide_deg = 60.0;  // PTZ horizontal field of view at the widest zoom
+  double fov_tele_deg = 2.5;   // ... at the longest zoom
+  double aspect = 16.0 / 9.0;  // horizontal / vertical field of view
+  double fill_fraction = 0.5;  // the camera frames an object to fill this share of the view
+  // ... and only fragments this close (centre to centre) merge: one view may cover two
+  // objects metres apart in depth, but a proposal centred between them would name neither.
+  double max_distance_m = 0.6;
+};
+
+struct ProposalOptions {
+  double unique_radius_m = 0.5;
+  std::uint32_t max_remembered = 8192;  // earlier proposal centres kept for uniqueness
+};
+
+struct PerceptionOptions {
+  PoseBufferOptions poses;
+  AccumulationOptions accumulation;
+  ProjectionOptions projection;
+  FillOptions fill;
+  SmoothOptions smooth;
+  NormalOptions normals;
+  GroundOptions ground;
+  LabelOptions label;
+  FilterOptions filter;
+  MergeOptions merge;
+  ProposalOptions proposals;
+};
+
+const char* to_string(SegmentationMode mode);
+
+}  // namespace sightline::perception

@@ -1,0 +1,112 @@
+#include "sightline/perception/accumulation_window.hpp"
+
+#include <algorithm>
+
+namespace sightline::perception {
+
+const char* to_string(Admission admission) {
+  switch (admission) {
+    case Admission::kAdmitted:
+      return "admitted";
+    case Admission::kNotMoved:
+      return "not moved enough";
+    case Admission::kNoPose:
+      return "no odometry for the scan";
+    case Admission::kEmptyScan:
+      return "empty scan";
+  }
+  return "unknown";
+}
+
+AccumulationWindow::AccumulationWindow(const AccumulationOptions& options)
+    : options_(options),
+      points_(static_cast<std::size_t>(std::max<std::uint32_t>(options.window_scans, 1)) *
+              options.max_points_per_scan),
+      slots_(std::max<std::uint32_t>(options.window_scans, 1)) {
+  for (std::size_t i = 0; i < slots_.size(); ++i) {
+    slots_[i].first = static_cast<std::uint32_t>(i * options.max_points_per_scan);
+  }
+}
+
+std::size_t AccumulationWindow::points() const {
+  std::size_t n = 0;
+  for (std::uint32_t i = 0; i < filled_; ++i) n += slots_[i].count;
+  return n;
+}
+
+Admission AccumulationWindow::offer(const Scan& scan, const PoseBuffer& poses,
+                                    TimedPose& scan_pose) {
+  ++counters_.scans_offered;
+  if (scan.points.empty()) return Admission::kEmptyScan;
+  if (poses.query(scan.end_time_s, scan_pose) != PoseQueryStatus::kOk) {
+    ++counters_.scans_without_pose;
+    return Admission::kNoPose;
+  }
+  if (have_admitted_) {
+    const bool moved =
+        translation_between_m(last_admitted_, scan_pose) >= options_.min_translation_m;
+    const bool turned =
+        rotation_between_deg(last_admitted_, scan_pose) >= options_.min_rotation_deg;
+    if (!moved && !turned) {
+      ++counters_.scans_not_moved;
+      return Admission::kNotMoved;
+    }
+  }
+
+  Slot& slot = slots_[next_slot_];
+  CloudPoint* out = points_.data() + slot.first;
+  std::uint32_t count = 0;
+  const std::size_t n = std::min<std::size_t>(scan.points.size(), options_.max_points_per_scan);
+  counters_.points_over_capacity += scan.points.size() - n;
+
+  // Without deskew every point takes the scan's end pose; with it, each its own firing pose
+  // (consecutive points often share a time, so the last transform is reused).
+  Eigen::Matrix3f rotation = scan_pose.rotation.toRotationMatrix().cast<float>();
+  Eigen::Vector3d translation = scan_pose.position;
+  double cached_time = scan.end_time_s;
+  for (std::size_t i = 0; i < n; ++i) {
+    const LidarPoint& p = scan.points[i];
+    if (options_.deskew && p.time_s != cached_time) {
+      TimedPose pose;
+      if (poses.query(p.time_s, pose) != PoseQueryStatus::kOk) {
+        ++counters_.points_without_pose;
+        continue;
+      }
+      rotation = pose.rotation.toRotationMatrix().cast<float>();
+      translation = pose.position;
+      cached_time = p.time_s;
+    }
+    const Eigen::Vector3f local(p.x, p.y, p.z);
+    const Eigen::Vector3d world = (rotation * local).cast<double>() + translation;
+    out[count++] = CloudPoint{static_cast<float>(world.x()), static_cast<float>(world.y()),
+                              static_cast<float>(world.z()), static_cast<float>(p.intensity)};
+  }
+  slot.count = count;
+  next_slot_ = (next_slot_ + 1) % static_cast<std::uint32_t>(slots_.size());
+  filled_ = std::min<std::uint32_t>(filled_ + 1, static_cast<std::uint32_t>(slots_.size()));
+  have_admitted_ = true;
+  last_admitted_ = scan_pose;
+  ++counters_.scans_admitted;
+  return Admission::kAdmitted;
+}
+
+void AccumulationWindow::transform_into(const TimedPose& frame_pose, Cloud& out) const {
+  // p_lidar = R^T (p_world - t); the subtraction in double keeps far-from-origin worlds exact.
+  const Eigen::Matrix3f rt = frame_pose.rotation.toRotationMatrix().transpose().cast<float>();
+  const Eigen::Vector3d origin = frame_pose.position;
+  std::size_t k = 0;
+  for (std::uint32_t s = 0; s < filled_; ++s) {
+    const Slot& slot = slots_[s];
+    const CloudPoint* in = points_.data() + slot.first;
+    for (std::uint32_t i = 0; i < slot.count && k < out.capacity(); ++i) {
+      const Eigen::Vector3f d(static_cast<float>(in[i].x - origin.x()),
+                              static_cast<float>(in[i].y - origin.y()),
+                              static_cast<float>(in[i].z - origin.z()));
+      const Eigen::Vector3f p = rt * d;
+      out.points[k++] = CloudPoint{p.x(), p.y(), p.z(), in[i].intensity};
+    }
+  }
+  out.size = k;
+}
+
+}  // namespace sightline::perception

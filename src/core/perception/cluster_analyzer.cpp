@@ -1,0 +1,146 @@
+#include "sightline/perception/cluster_analyzer.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cmath>
+
+namespace sightline::perception {
+
+const char* to_string(RejectedBy reason) {
+  switch (reason) {
+    case RejectedBy::kNone:
+      return "null";
+    case RejectedBy::kVolume:
+      return "volume";
+    case RejectedBy::kPoints:
+      return "points";
+    case RejectedBy::kNormals:
+      return "normals";
+  }
+  return "null";
+}
+
+void ClusterMoments::add(const ClusterMoments& other, int cols) {
+  points += other.points;
+  normals += other.normals;
+  sum += other.sum;
+  outer += other.outer;
+  intensity_sum += other.intensity_sum;
+  normal_sum += other.normal_sum;
+  lidar_min = lidar_min.cwiseMin(other.lidar_min);
+  lidar_max = lidar_max.cwiseMax(other.lidar_max);
+  world_min = world_min.cwiseMin(other.world_min);
+  world_max = world_max.cwiseMax(other.world_max);
+  row_min = std::min(row_min, other.row_min);
+  row_max = std::max(row_max, other.row_max);
+  // Shift the other's columns into this seed's reference, the short way round.
+  int shift = other.seed_col - seed_col;
+  if (shift > cols / 2) shift -= cols;
+  if (shift < -cols / 2) shift += cols;
+  col_min = std::min(col_min, other.col_min + shift);
+  col_max = std::max(col_max, other.col_max + shift);
+}
+
+void finish_statistics(const Eigen::Isometry3f& world_from_lidar, Cluster& c) {
+  const ClusterMoments& m = c.moments;
+  const double n = std::max<std::uint32_t>(m.points, 1);
+  const Eigen::Vector3d mean = m.sum / n;
+  c.center_lidar = mean.cast<float>();
+  c.center_world = world_from_lidar * c.center_lidar;
+  c.extent_world = (m.world_max - m.world_min).cwiseMax(0.0F);
+  c.mean_intensity = static_cast<float>(m.intensity_sum / n);
+  const double nn = std::max<std::uint32_t>(m.normals, 1);
+  const double mean_norm = (m.normal_sum / nn).norm();
+  c.normal_std = static_cast<float>(std::sqrt(std::max(0.0, 1.0 - mean_norm * mean_norm)));
+  c.range_m = c.center_lidar.norm();
+}
+
+ClusterAnalyzer::ClusterAnalyzer(const ProjectionOptions& /*projection*/, const LabelOptions& label,
+                                 const FilterOptions& options)
+    : options_(options),
+      mode_(label.mode),
+      axes_(label.max_clusters),
+      obb_min_(label.max_clusters),
+      obb_max_(label.max_clusters) {}
+
+void ClusterAnalyzer::analyze(const RangeImage& image, const std::vector<std::int32_t>& labels,
+                              const std::vector<Eigen::Vector3f>& normals,
+                              const std::vector<std::int32_t>& seeds, std::uint32_t count,
+                              const Eigen::Isometry3f& world_from_lidar,
+                              std::vector<Cluster>& clusters) {
+  const int cols = image.cols;
+  for (std::uint32_t i = 0; i < count; ++i) {
+    clusters[i] = Cluster{};
+    clusters[i].moments.seed_col = seeds[i];
+  }
+  // Pass 1: moments.
+  const int pixels = static_cast<int>(image.pixels());
+  for (int p = 0; p < pixels; ++p) {
+    const std::int32_t id = labels[p];
+    if (id <= 0) continue;
+    ClusterMoments& m = clusters[id - 1].moments;
+    const Eigen::Vector3f& x = image.xyz[p];
+    const Eigen::Vector3d xd = x.cast<double>();
+    ++m.points;
+    m.sum += xd;
+    m.outer.noalias() += xd * xd.transpose();
+    m.intensity_sum += image.intensity[p];
+    if (normals[p].squaredNorm() > 0.0F) {
+      ++m.normals;
+      m.normal_sum += normals[p].cast<double>();
+    }
+    m.lidar_min = m.lidar_min.cwiseMin(x);
+    m.lidar_max = m.lidar_max.cwiseMax(x);
+    const Eigen::Vector3f w = world_from_lidar * x;
+    m.world_min = m.world_min.cwiseMin(w);
+    m.world_max = m.world_max.cwiseMax(w);
+    const int row = p / cols;
+    int col = p - row * cols - m.seed_col;
+    if (col > cols / 2) col -= cols;
+    if (col < -cols / 2) col += cols;
+    m.row_min = std::min(m.row_min, row);
+    m.row_max = std::max(m.row_max, row);
+    m.col_min = std::min(m.col_min, col);
+    m.col_max = std::max(m.col_max, col);
+  }
+  // PCA axes from the covariance (fixed-size solver: no allocation).
+  for (std::uint32_t i = 0; i < count; ++i) {
+    Cluster& c = clusters[i];
+    finish_statistics(world_from_lidar, c);
+    const double n = c.moments.points;
+    const Eigen::Vector3d mean = c.moments.sum / n;
+    const Eigen::Matrix3d cov = c.moments.outer / n - mean * mean.transpose();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
+    solver.computeDirect(cov);
+    axes_[i] = solver.eigenvectors().cast<float>();
+    obb_min_[i] = Eigen::Vector3f(1e30F, 1e30F, 1e30F);
+    obb_max_[i] = -obb_min_[i];
+  }
+  // Pass 2: extents of the points along their cluster's PCA axes.
+  for (int p = 0; p < pixels; ++p) {
+    const std::int32_t id = labels[p];
+    if (id <= 0) continue;
+    const Eigen::Vector3f local = axes_[id - 1].transpose() * image.xyz[p];
+    obb_min_[id - 1] = obb_min_[id - 1].cwiseMin(local);
+    obb_max_[id - 1] = obb_max_[id - 1].cwiseMax(local);
+  }
+  for (std::uint32_t i = 0; i < count; ++i) {
+    Cluster& c = clusters[i];
+    c.obb_extent = (obb_max_[i] - obb_min_[i]).cwiseMax(0.0F);
+    const Eigen::Vector3f aabb = (c.moments.lidar_max - c.moments.lidar_min).cwiseMax(0.0F);
+    c.volume_m3 = options_.volume_box == VolumeBox::kOriented ? c.obb_extent.prod() : aabb.prod();
+    c.rejected_by = RejectedBy::kNone;
+    if (mode_ == SegmentationMode::kFull) {
+      if (c.moments.points < options_.points_min || c.moments.points > options_.points_max) {
+        c.rejected_by = RejectedBy::kPoints;
+      } else if (c.volume_m3 < options_.volume_min_m3 || c.volume_m3 > options_.volume_max_m3) {
+        c.rejected_by = RejectedBy::kVolume;
+      } else if (!(c.normal_std > options_.normal_std_min)) {
+        c.rejected_by = RejectedBy::kNormals;
+      }
+    }
+    c.passed = c.rejected_by == RejectedBy::kNone;
+  }
+}
+
+}  // namespace sightline::perception

@@ -1,0 +1,163 @@
+#include "sightline/perception/ground_remover.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "sightline/perception/fast_math.hpp"
+
+namespace sightline::perception {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
+
+// Quadratic Savitzky-Golay smoothing coefficients (numerators, then the norm).
+void savitzky_golay(int window, float* out, int& half) {
+  static const float k5[] = {-3, 12, 17, 12, -3};
+  static const float k7[] = {-2, 3, 6, 7, 6, 3, -2};
+  static const float k9[] = {-21, 14, 39, 54, 59, 54, 39, 14, -21};
+  const float* k = window >= 9 ? k9 : (window >= 7 ? k7 : k5);
+  const int n = window >= 9 ? 9 : (window >= 7 ? 7 : 5);
+  const float norm = window >= 9 ? 231.0F : (window >= 7 ? 21.0F : 35.0F);
+  for (int i = 0; i < n; ++i) out[i] = k[i] / norm;
+  half = n / 2;
+}
+
+}  // namespace
+
+GroundRemover::GroundRemover(const ProjectionOptions& projection, const GroundOptions& options)
+    : options_(options),
+      raw_(static_cast<std::size_t>(projection.rows) * projection.cols),
+      smoothed_(raw_.size()),
+      height_(raw_.size()),
+      partner_(raw_.size()),
+      queue_(raw_.size()) {
+  savitzky_golay(options.savitzky_golay_window, coefficients_, half_window_);
+}
+
+void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Vector3f& up) {
+  const int rows = image.rows;
+  const int cols = image.cols;
+  const float min_base2 = static_cast<float>(options_.min_baseline_m * options_.min_baseline_m);
+  const int max_rows = std::max(1, options_.max_baseline_rows);
+  for (int row = 0; row < rows; ++row) {
+    for (int col = 0; col < cols; ++col) {
+      const int p = row * cols + col;
+      raw_[p] = kNaN;
+      partner_[p] = -1;
+      if (!image.valid(p)) continue;
+      const Eigen::Vector3f& x = image.xyz[p];
+      height_[p] = x.dot(up);
+      // The nearest pixel below at least the baseline away; else the farthest one found; for
+      // the lowest rows (nothing below) the same search upwards.
+      int partner = -1;
+      for (int dir = -1; dir <= 1 && partner < 0; dir += 2) {
+        int fallback = -1;
+        for (int k = 1; k <= max_rows; ++k) {
+          const int r = row + dir * k;
+          if (r < 0 || r >= rows) break;
+          const int q = r * cols + col;
+          if (!image.valid(q)) continue;
+          fallback = q;
+          if ((image.xyz[q] - x).squaredNorm() >= min_base2) break;
+        }
+        partner = fallback;
+      }
+      if (partner < 0) continue;
+      partner_[p] = partner;
+      const Eigen::Vector3f d = x - image.xyz[partner];
+      const float vertical = d.dot(up);
+      const float horizontal = (d - vertical * up).norm();
+      raw_[p] = std::fabs(fast_atan2(vertical, horizontal));
+    }
+  }
+}
+
+void GroundRemover::smooth_columns(int rows, int cols) {
+  const int h = half_window_;
+  for (int row = 0; row < rows; ++row) {
+    for (int col = 0; col < cols; ++col) {
+      const int p = row * cols + col;
+      float value = raw_[p];
+      if (!std::isnan(value) && row >= h && row + h < rows) {
+        float sum = 0.0F;
+        bool complete = true;
+        for (int k = -h; k <= h && complete; ++k) {
+          const float v = raw_[p + k * cols];
+          complete = !std::isnan(v);
+          sum += coefficients_[k + h] * v;
+        }
+        if (complete) value = std::max(0.0F, sum);
+      }
+      smoothed_[p] = value;
+    }
+  }
+}
+
+std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector3f& up,
+                                    std::vector<std::int32_t>& labels) {
+  const int rows = image.rows;
+  const int cols = image.cols;
+  for (std::size_t p = 0; p < image.pixels(); ++p) {
+    labels[p] = image.valid(static_cast<int>(p)) ? label::kNone : label::kEmpty;
+  }
+  if (!options_.enabled) return 0;
+  compute_inclination(image, up);
+  smooth_columns(rows, cols);
+
+  const float start = static_cast<float>(options_.start_angle_deg * kDegToRad);
+  const float cap = static_cast<float>(options_.max_angle_deg * kDegToRad);
+  const float step = static_cast<float>(options_.max_angle_step_deg * kDegToRad);
+  const float height_step = static_cast<float>(options_.max_height_step_m);
+  const float bend = static_cast<float>(options_.max_bend_deg * kDegToRad);
+  std::uint32_t ground = 0;
+  queue_.clear();
+  // Seeds: flat pixels among the lowest valid rows of every column.
+  for (int col = 0; col < cols; ++col) {
+    int seen = 0;
+    for (int row = 0; row < rows && seen < options_.seed_rows; ++row) {
+      const int p = row * cols + col;
+      if (!image.valid(p)) continue;
+      ++seen;
+      const float a = smoothed_[p];
+      if (!std::isnan(a) && a < start && labels[p] == label::kNone) {
+        labels[p] = label::kGround;
+        queue_.push(p);
+        ++ground;
+      }
+    }
+  }
+  while (!queue_.empty()) {
+    const int p = queue_.pop();
+    const int row = p / cols;
+    const int col = p - row * cols;
+    const float a = smoothed_[p];
+    // tan by its series (the threshold needs no libm call per pixel; < 1% off up to 30 deg).
+    const float t = std::min(a + step, cap);
+    const float tan_allowed = t + t * t * t * (1.0F / 3.0F + t * t * (2.0F / 15.0F));
+    const int neighbour[4] = {
+        row * cols + (col + 1 == cols ? 0 : col + 1), row + 1 < rows ? p + cols : -1,
+        row * cols + (col == 0 ? cols - 1 : col - 1), row > 0 ? p - cols : -1};
+    for (const int q : neighbour) {
+      if (q < 0 || labels[q] != label::kNone) continue;
+      const float b = smoothed_[q];
+      if (std::isnan(b) || b > cap || std::fabs(b - a) > step) continue;
+      // Against its baseline partner too: a wall's foot bends up gradually (each row only a
+      // few degrees steeper than the last), but not gradually against a pixel 15 cm away.
+      const int partner = partner_[q];
+      const float c = partner >= 0 ? smoothed_[partner] : b;
+      if (!std::isnan(c) && std::fabs(b - c) > bend) continue;
+      const Eigen::Vector3f d = image.xyz[q] - image.xyz[p];
+      const float dh = height_[q] - height_[p];
+      const float horizontal = std::sqrt(std::max(0.0F, d.squaredNorm() - dh * dh));
+      if (std::fabs(dh) > height_step + tan_allowed * horizontal) continue;
+      labels[q] = label::kGround;
+      queue_.push(q);
+      ++ground;
+    }
+  }
+  return ground;
+}
+
+}  // namespace sightline::perception

@@ -1,0 +1,128 @@
+// Ground removal: a sloped floor is ground, a tilted sensor changes nothing, walls are kept, and
+// on the accumulated noisy tunnel window the targets hold (>= 95% floor, <= 2% wall).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "perception/test_scene.hpp"
+#include "sightline/perception/frame_pipeline.hpp"
+#include "sightline/perception/ground_remover.hpp"
+#include "sightline/perception/synthetic_tunnel.hpp"
+
+namespace sightline::perception {
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+struct GroundShares {
+  double floor = 0.0;  // share of floor pixels labelled ground
+  double other = 0.0;  // share of non-floor pixels labelled ground
+};
+
+GroundShares run_ground(const test::Scene& scene, const Eigen::Vector3f& up) {
+  const ProjectionOptions o;
+  std::vector<int> truth;
+  const Cloud cloud = test::cast(scene, o, truth);
+  RangeImage image(o);
+  Projector(o).project(cloud.view(), image);
+  const std::vector<int> surface = test::pixel_truth(image, truth);
+  std::vector<std::int32_t> labels(image.pixels());
+  GroundRemover(o, GroundOptions{}).remove(image, up, labels);
+  int floor = 0, floor_ground = 0, other = 0, other_ground = 0;
+  for (std::size_t p = 0; p < image.pixels(); ++p) {
+    if (surface[p] == 0) continue;
+    const bool ground = labels[p] == label::kGround;
+    if (surface[p] == 1) {
+      ++floor;
+      floor_ground += ground;
+    } else {
+      ++other;
+      other_ground += ground;
+    }
+  }
+  return {floor ? double(floor_ground) / floor : 0.0, other ? double(other_ground) / other : 0.0};
+}
+
+test::Scene corridor(const Eigen::Vector3d& floor_normal, double noise_m) {
+  test::Scene scene;
+  scene.noise_m = noise_m;
+  scene.planes.push_back({Eigen::Vector3d(0, 0, -0.6), floor_normal.normalized(), 20.0F, 1});
+  scene.planes.push_back({Eigen::Vector3d(0, 1.8, 0), Eigen::Vector3d(0, -1, 0), 20.0F, 2});
+  scene.planes.push_back({Eigen::Vector3d(0, -1.8, 0), Eigen::Vector3d(0, 1, 0), 20.0F, 3});
+  scene.boxes.push_back({Eigen::Vector3d(2.0, -0.5, -0.6), Eigen::Vector3d(2.5, 0.0, -0.1), 90});
+  return scene;
+}
+
+TEST(GroundRemoval, LevelFloorIsGroundAndWallsAndBoxesAreNot) {
+  const GroundShares s =
+      run_ground(corridor(Eigen::Vector3d::UnitZ(), 0.0), Eigen::Vector3f::UnitZ());
+  EXPECT_GE(s.floor, 0.97);
+  EXPECT_LE(s.other, 0.02);
+}
+
+TEST(GroundRemoval, ASlopedFloorIsGround) {
+  // A 10 deg ramp rising ahead (gravity still along -z).
+  const Eigen::Vector3d ramp(-std::sin(10 * kDeg), 0, std::cos(10 * kDeg));
+  const GroundShares s = run_ground(corridor(ramp, 0.005), Eigen::Vector3f::UnitZ());
+  EXPECT_GE(s.floor, 0.95);
+  EXPECT_LE(s.other, 0.02);
+}
+
+TEST(GroundRemoval, PitchedAndRolledSensorUsesTheGravityDirection) {
+  // The sensor pitched 8 deg and rolled 5 deg: in its frame the floor is tilted, and `up` says
+  // so. The reference (angles against the sensor's xy plane) would count the tilt as slope.
+  const Eigen::Matrix3d r = (Eigen::AngleAxisd(5 * kDeg, Eigen::Vector3d::UnitX()) *
+                             Eigen::AngleAxisd(8 * kDeg, Eigen::Vector3d::UnitY()))
+                                .toRotationMatrix();
+  const Eigen::Vector3d up_lidar = r.transpose() * Eigen::Vector3d::UnitZ();
+  test::Scene scene = corridor(up_lidar, 0.005);
+  // Walls tilted with the world as well.
+  scene.planes[1].normal = r.transpose() * Eigen::Vector3d(0, -1, 0);
+  scene.planes[2].normal = r.transpose() * Eigen::Vector3d(0, 1, 0);
+  scene.boxes.clear();
+  const GroundShares s = run_ground(scene, up_lidar.cast<float>());
+  EXPECT_GE(s.floor, 0.95);
+  EXPECT_LE(s.other, 0.02);
+}
+
+// The measure: the accumulated 10-scan tunnel window at 1 cm range noise, with gait
+// pitch/roll, classified geometrically in the world frame.
+TEST(GroundRemoval, AccumulatedNoisyTunnelMeetsTheTargets) {
+  SyntheticTunnelOptions tunnel;
+  tunnel.noise_m = 0.01;
+  const SyntheticCapture capture = generate_synthetic_tunnel(tunnel);
+  PerceptionOptions options;
+  PoseBuffer poses(options.poses);
+  for (const TimedPose& p : capture.poses) poses.push(p);
+  FramePipeline pipeline(options);
+  for (const Scan& scan : capture.scans)
+    ASSERT_EQ(pipeline.add_scan(scan, poses), Admission::kAdmitted);
+  pipeline.process_frame();
+  const RangeImage& image = pipeline.image();
+  const Eigen::Isometry3f world = pipeline.window().last_admitted().isometry().cast<float>();
+  int floor = 0, floor_ground = 0, wall = 0, wall_ground = 0;
+  for (std::size_t p = 0; p < image.pixels(); ++p) {
+    if (!image.valid(static_cast<int>(p))) continue;
+    const Eigen::Vector3f w = world * image.xyz[p];
+    bool on_box = false;
+    for (const SyntheticBox& b : capture.boxes) {
+      on_box |= ((w.cast<double>() - b.center).cwiseAbs() - 0.5 * b.size).maxCoeff() < 0.1;
+    }
+    if (on_box) continue;
+    const bool ground = pipeline.labels()[p] == label::kGround;
+    if (w.z() < 0.04) {
+      ++floor;
+      floor_ground += ground;
+    } else if (std::abs(std::abs(w.y()) - tunnel.half_width_m) < 0.04 && w.z() > 0.1) {
+      ++wall;
+      wall_ground += ground;
+    }
+  }
+  ASSERT_GT(floor, 10000);
+  ASSERT_GT(wall, 10000);
+  EXPECT_GE(double(floor_ground) / floor, 0.95);
+  EXPECT_LE(double(wall_ground) / wall, 0.02);
+}
+
+}  // namespace
+}  // namespace sightline::perception

@@ -1,0 +1,125 @@
+// Projection, row fill, masked smoothing and normals on constructed clouds and images.
+#include "sightline/perception/image_filters.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "perception/test_scene.hpp"
+#include "sightline/perception/projection.hpp"
+
+namespace sightline::perception {
+namespace {
+
+ProjectionOptions small_image() {
+  ProjectionOptions o;
+  o.rows = 30;
+  o.cols = 120;
+  o.elevation_min_deg = -15.0;
+  o.elevation_max_deg = 15.0;
+  return o;
+}
+
+TEST(Projection, KeepsTheNearestReturnAndMapsAzimuthClockwise) {
+  const ProjectionOptions o = small_image();
+  RangeImage image(o);
+  Cloud cloud(4);
+  // Same direction (azimuth 90 deg clockwise = -y), two ranges; far one first.
+  cloud.points[0] = {0.0F, -8.0F, 0.05F, 10.0F};
+  cloud.points[1] = {0.0F, -4.0F, 0.025F, 20.0F};
+  cloud.points[2] = {0.0F, 0.1F, 0.0F, 5.0F};  // closer than min range: dropped
+  cloud.points[3] = {1.0F, 0.0F, 5.0F, 5.0F};  // 79 deg up: outside the image
+  cloud.size = 4;
+  const ProjectionCounters c = Projector(o).project(cloud.view(), image);
+  EXPECT_EQ(c.projected, 2U);
+  EXPECT_EQ(c.outside_range, 1U);
+  EXPECT_EQ(c.outside_elevation, 1U);
+  EXPECT_EQ(c.occupied_pixels, 1U);
+  const int pixel = image.at(15, 30);  // elevation ~0.36 deg -> row 15; 90 deg -> col 30
+  EXPECT_NEAR(image.range[pixel], 4.0, 1e-3);
+  EXPECT_EQ(image.intensity[pixel], 20.0F);
+  EXPECT_EQ(image.index[pixel], 1);
+}
+
+RangeImage column_image(const std::vector<float>& ranges) {
+  ProjectionOptions o = small_image();
+  o.rows = static_cast<int>(ranges.size());
+  RangeImage image(o);
+  for (int r = 0; r < o.rows; ++r) {
+    const int p = image.at(r, 7);
+    image.range[p] = ranges[r];
+    image.intensity[p] = 10.0F * r;
+    image.xyz[p] = Eigen::Vector3f(ranges[r], 0, 0);
+    image.index[p] = ranges[r] > 0 ? r : -1;
+  }
+  return image;
+}
+
+TEST(RowFill, InterpolatesShortGapsButNotDiscontinuitiesOrLongGaps) {
+  RangeImage image = column_image({5.0F, 0, 0, 5.3F, 0, 9.0F, 0, 0, 0, 0, 0, 0, 0, 9.0F});
+  FillOptions fill;
+  fill.max_gap_rows = 4;
+  fill.max_range_ratio_jump = 0.1;
+  RowFiller filler(small_image(), fill);
+  EXPECT_EQ(filler.fill(image), 2U);
+  EXPECT_NEAR(image.range[image.at(1, 7)], 5.1F, 1e-5);
+  EXPECT_NEAR(image.range[image.at(2, 7)], 5.2F, 1e-5);
+  EXPECT_NEAR(image.intensity[image.at(1, 7)], 10.0F, 1e-4);
+  EXPECT_EQ(image.filled[image.at(1, 7)], 1);
+  EXPECT_EQ(image.index[image.at(1, 7)], -1);
+  EXPECT_EQ(image.range[image.at(4, 7)], 0.0F);  // 5.3 -> 9.0 is a depth discontinuity
+  EXPECT_EQ(image.range[image.at(8, 7)], 0.0F);  // 7 empty rows > max_gap_rows
+}
+
+TEST(MaskedSmoothing, EmptyPixelsNeitherPullValuesDownNorGetFilled) {
+  const ProjectionOptions o = small_image();
+  RangeImage image(o);
+  for (std::size_t p = 0; p < image.pixels(); ++p) {
+    if (p % 3 == 0) continue;  // a third of the pixels empty
+    image.range[p] = 7.0F;
+    image.intensity[p] = 50.0F;
+    image.xyz[p] = Eigen::Vector3f(7.0F, 0, 0);
+  }
+  // One spike: smoothing must spread it as a weighted mean, never below the floor value.
+  const int spike = image.at(10, 10);
+  image.range[spike] = 8.0F;
+  image.xyz[spike] = Eigen::Vector3f(8.0F, 0, 0);
+  MaskedGaussianSmoother smoother(o, SmoothOptions{true, 5, 1.0});
+  smoother.smooth(image);
+  for (std::size_t p = 0; p < image.pixels(); ++p) {
+    if (p % 3 == 0) {
+      EXPECT_EQ(image.range[p], 0.0F);
+    } else {
+      EXPECT_GE(image.range[p], 7.0F - 1e-5);
+      EXPECT_NEAR(image.intensity[p], 50.0F, 1e-3);
+    }
+  }
+  EXPECT_LT(image.range[spike], 8.0F);
+  EXPECT_GT(image.range[image.at(10, 11)], 7.0F);
+  EXPECT_NEAR(image.xyz[spike].x(), image.range[spike], 1e-4);  // xyz follows the range
+}
+
+TEST(Normals, APlaneGivesItsNormalTowardTheSensor) {
+  const ProjectionOptions o = small_image();
+  test::Scene scene;
+  scene.planes.push_back({Eigen::Vector3d(0, 0, -1.0), Eigen::Vector3d(0, 0, 1), 30.0F, 1});
+  std::vector<int> truth;
+  const Cloud cloud = test::cast(scene, o, truth);
+  RangeImage image(o);
+  Projector(o).project(cloud.view(), image);
+  std::vector<Eigen::Vector3f> normals(image.pixels());
+  NormalEstimator(o, NormalOptions{}).estimate(image, normals);
+  int checked = 0;
+  for (int row = 1; row < 6; ++row) {  // beyond, rows are >10% apart in range: no pairs
+    for (int col = 0; col < o.cols; ++col) {
+      const int p = image.at(row, col);
+      if (!image.valid(p)) continue;
+      EXPECT_NEAR(normals[p].z(), 1.0F, 1e-3) << row << "," << col;
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 500);  // 5 rows x 120 columns
+}
+
+}  // namespace
+}  // namespace sightline::perception
