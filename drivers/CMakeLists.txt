@@ -5,6 +5,7 @@ find_package(Boost 1.74 REQUIRED)
 
 sightline_library(sightline_pcap
   SOURCES src/pcap_reader.cpp
+    src/pcap_writer.cpp
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE_DEPS PkgConfig::PCAP)
 

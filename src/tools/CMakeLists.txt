@@ -26,3 +26,4 @@ sightline_library(sightline_ptz_sim
   PUBLIC_DEPS sightline::sightline_ptz Threads::Threads)
 target_sources(sightline PRIVATE ptz_sim_command.cpp)
 target_link_libraries(sightline PRIVATE sightline::sightline_ptz_sim sightline::sightline_head_config)
+include(eval_targets.cmake)

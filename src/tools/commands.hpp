@@ -8,6 +8,7 @@ namespace sightline::tools {
 void add_info_command(CLI::App& app);
 void add_decode_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
+void add_simulate_command(CLI::App& app);
 void add_ptz_sim_command(CLI::App& app);
 
 }  // namespace sightline::tools

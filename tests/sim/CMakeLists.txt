@@ -10,3 +10,8 @@ sightline_test(sim_scene_test
 sightline_test(sim_mission_test
   SOURCES lidar_simulator_test.cpp
   LIBS sightline::sightline_sim)
+if(NOT SIGHTLINE_CORE_ONLY)
+  sightline_test(sim_pcap_writer_test
+    SOURCES pcap_writer_test.cpp
+    LIBS sightline::sightline_pcap)
+endif()
