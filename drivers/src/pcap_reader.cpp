@@ -25,7 +25,9 @@ constexpr std::uint16_t kEtherQinQ = 0x88A8;
 constexpr std::uint16_t kEtherQinQOld = 0x9100;
 constexpr std::uint8_t kProtoUdp = 17;
 
-std::uint16_t be16(const std::uint8_t* p) { return static_cast<std::uint16_t>(p[0] << 8 | p[1]); }
+std::uint16_t be16(const std::uint8_t* p) {
+  return static_cast<std::uint16_t>(p[0] << 8 | p[1]);
+}
 std::uint32_t le32(const std::uint8_t* p) {
   return static_cast<std::uint32_t>(p[0] | p[1] << 8 | p[2] << 16) |
          static_cast<std::uint32_t>(p[3]) << 24;
@@ -33,7 +35,9 @@ std::uint32_t le32(const std::uint8_t* p) {
 
 }  // namespace
 
-PcapReader::PcapReader(std::string path) : path_(std::move(path)) { open(); }
+PcapReader::PcapReader(std::string path) : path_(std::move(path)) {
+  open();
+}
 
 PcapReader::~PcapReader() {
   if (handle_ != nullptr) pcap_close(handle_);
@@ -41,11 +45,11 @@ PcapReader::~PcapReader() {
 
 void PcapReader::open() {
   char error[PCAP_ERRBUF_SIZE] = {};
-  handle_ = pcap_open_offline_with_tstamp_precision(path_.c_str(), PCAP_TSTAMP_PRECISION_NANO,
-                                                    error);
+  handle_ =
+      pcap_open_offline_with_tstamp_precision(path_.c_str(), PCAP_TSTAMP_PRECISION_NANO, error);
   if (handle_ == nullptr) {
-    throw PcapError(path_ + ": not a readable pcap or pcapng capture (at byte offset 0): " +
-                    error + "; record with tcpdump -w or Wireshark");
+    throw PcapError(path_ + ": not a readable pcap or pcapng capture (at byte offset 0): " + error +
+                    "; record with tcpdump -w or Wireshark");
   }
   link_type_ = pcap_datalink(handle_);
   next_record_ = 0;
@@ -82,8 +86,8 @@ bool PcapReader::next(UdpDatagram& out) {
   }
 }
 
-bool PcapReader::parse_record(const std::uint8_t* data, std::uint32_t caplen,
-                              std::uint32_t wirelen, UdpDatagram& out) {
+bool PcapReader::parse_record(const std::uint8_t* data, std::uint32_t caplen, std::uint32_t wirelen,
+                              UdpDatagram& out) {
   // A snap length shorter than the frame shows up below as IP or UDP lengths the record does
   // not hold; a frame check sequence left out of the capture is no loss.
   (void)wirelen;
@@ -94,9 +98,9 @@ bool PcapReader::parse_record(const std::uint8_t* data, std::uint32_t caplen,
       offset = 14;
       if (caplen < offset) break;
       ether_type = be16(data + 12);
-      while ((ether_type == kEtherVlan || ether_type == kEtherQinQ ||
-              ether_type == kEtherQinQOld) &&
-             caplen >= offset + 4) {
+      while (
+          (ether_type == kEtherVlan || ether_type == kEtherQinQ || ether_type == kEtherQinQOld) &&
+          caplen >= offset + 4) {
         ether_type = be16(data + offset + 2);
         offset += 4;
       }

@@ -16,8 +16,8 @@ namespace {
 namespace asio = boost::asio;
 using asio::ip::udp;
 
-udp::socket open_bound(asio::io_context& io, const asio::ip::address& address,
-                       std::uint16_t port, int buffer_bytes) {
+udp::socket open_bound(asio::io_context& io, const asio::ip::address& address, std::uint16_t port,
+                       int buffer_bytes) {
   udp::socket socket(io);
   const udp::endpoint endpoint(address, port);
   boost::system::error_code ec;
@@ -25,8 +25,8 @@ udp::socket open_bound(asio::io_context& io, const asio::ip::address& address,
   if (!ec) socket.set_option(asio::socket_base::reuse_address(true), ec);
   if (!ec) socket.bind(endpoint, ec);
   if (ec) {
-    throw std::runtime_error("cannot listen for Velodyne packets on " + address.to_string() +
-                             ":" + std::to_string(port) + ": " + ec.message() +
+    throw std::runtime_error("cannot listen for Velodyne packets on " + address.to_string() + ":" +
+                             std::to_string(port) + ": " + ec.message() +
                              "; check sensor.bind_address and the ports, or whether another "
                              "program holds them");
   }
@@ -62,8 +62,7 @@ UdpSource::UdpSource(const UdpSourceOptions& options)
     }
   }
   data_socket_ = open_bound(io_, address, options.data_port, options.receive_buffer_bytes);
-  position_socket_ =
-      open_bound(io_, address, options.position_port, options.receive_buffer_bytes);
+  position_socket_ = open_bound(io_, address, options.position_port, options.receive_buffer_bytes);
   data_port_ = data_socket_.local_endpoint().port();
   position_port_ = position_socket_.local_endpoint().port();
   asio::socket_base::receive_buffer_size granted;
@@ -102,8 +101,8 @@ int UdpSource::drain(int fd, std::uint16_t port) {
     messages[i].msg_hdr.msg_control = control_[i].data();
     messages[i].msg_hdr.msg_controllen = control_[i].size();
   }
-  const int n = ::recvmmsg(fd, messages.data(), static_cast<unsigned>(slots), MSG_DONTWAIT,
-                           nullptr);
+  const int n =
+      ::recvmmsg(fd, messages.data(), static_cast<unsigned>(slots), MSG_DONTWAIT, nullptr);
   if (n < 0) {
     if (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR) ++counters_.receive_errors;
     return 0;

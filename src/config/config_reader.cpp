@@ -27,8 +27,9 @@ Section Section::load_file(const std::string& file) {
   try {
     return Section(YAML::LoadFile(file), "", file);
   } catch (const YAML::BadFile&) {
-    throw ConfigError(file + ": cannot open the configuration file; pass --config with a "
-                             "readable YAML file");
+    throw ConfigError(file +
+                      ": cannot open the configuration file; pass --config with a "
+                      "readable YAML file");
   } catch (const YAML::ParserException& e) {
     throw ConfigError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
@@ -140,8 +141,8 @@ std::vector<double> Section::numbers(std::string_view key, const std::vector<dou
   const YAML::Node& v = *found;
   if (!v.IsSequence()) fail(key, "must be a list of numbers");
   if (size != 0 && v.size() != size) {
-    fail(key, "must hold exactly " + std::to_string(size) + " numbers, has " +
-                  std::to_string(v.size()));
+    fail(key,
+         "must hold exactly " + std::to_string(size) + " numbers, has " + std::to_string(v.size()));
   }
   std::vector<double> out;
   for (std::size_t i = 0; i < v.size(); ++i) {

@@ -53,8 +53,7 @@ void run_bench_decode(const BenchDecodeArgs& args) {
   PacketHeader first, last;
   read_packet_header(packets.front().bytes, first);
   read_packet_header(packets.back().bytes, last);
-  const double period_us =
-      packet_period_us(sensor.stream.calibration.model, first.return_mode);
+  const double period_us = packet_period_us(sensor.stream.calibration.model, first.return_mode);
   const auto pass_us =
       static_cast<std::uint32_t>(std::lround((last.timestamp_us - first.timestamp_us) + period_us));
 
@@ -72,11 +71,12 @@ void run_bench_decode(const BenchDecodeArgs& args) {
     const std::uint64_t pass = i / packets.size();
     const HeldPacket& p = packets[i % packets.size()];
     std::copy(p.bytes.begin(), p.bytes.end(), scratch.begin());
-    const std::uint32_t ts = velodyne_layout::load_u32le(p.bytes.data() +
-                                                         velodyne_layout::kTimestampOffset);
+    const std::uint32_t ts =
+        velodyne_layout::load_u32le(p.bytes.data() + velodyne_layout::kTimestampOffset);
     const std::uint64_t shifted = ts + pass * pass_us;
-    velodyne_layout::store_u32le(scratch.data() + velodyne_layout::kTimestampOffset,
-                                 static_cast<std::uint32_t>(shifted % velodyne_layout::kMicrosecondsPerHour));
+    velodyne_layout::store_u32le(
+        scratch.data() + velodyne_layout::kTimestampOffset,
+        static_cast<std::uint32_t>(shifted % velodyne_layout::kMicrosecondsPerHour));
     stream.push(scratch, p.host_time_s + static_cast<double>(pass * pass_us) * 1e-6,
                 static_cast<std::uint32_t>(i), on_scan);
   }
@@ -100,8 +100,7 @@ void add_bench_command(CLI::App& app) {
   CLI::App* decode =
       bench->add_subcommand("decode", "Decode and assemble N packets of a capture, cycled");
   decode->add_option("--pcap", args->pcap, "Capture file")->required()->check(CLI::ExistingFile);
-  decode->add_option("--packets", args->packets, "Packets to decode")
-      ->check(CLI::PositiveNumber);
+  decode->add_option("--packets", args->packets, "Packets to decode")->check(CLI::PositiveNumber);
   add_sensor_options(*decode, args->sensor);
   decode->callback([args] { run_bench_decode(*args); });
 }

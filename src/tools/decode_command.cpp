@@ -49,10 +49,10 @@ void run_decode(const DecodeArgs& args) {
                "azimuth step{}; they were not decoded\n",
                stream.counters().model_mismatch_packets,
                model_name(sensor.stream.calibration.model),
-               w.timing_suggests ? fmt::format(" (they fit a {}: try --model {})",
-                                               model_name(*w.timing_suggests),
-                                               model_name(*w.timing_suggests))
-                                 : "");
+               w.timing_suggests
+                   ? fmt::format(" (they fit a {}: try --model {})", model_name(*w.timing_suggests),
+                                 model_name(*w.timing_suggests))
+                   : "");
   }
   if (stream.counters().malformed_packets > 0) {
     fmt::print(stderr, "sightline decode: {} malformed data packets skipped\n",

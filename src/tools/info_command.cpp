@@ -98,14 +98,16 @@ void run_info(const InfoArgs& args) {
   fmt::print("file:              {}\n", args.pcap);
   fmt::print("records:           {} (UDP {}, non-UDP {}, IP fragments {}, truncated {})\n",
              pc.records, pc.udp_datagrams, pc.foreign, pc.fragments, pc.truncated);
-  fmt::print("data packets:      {} on port {} (decoded {}, malformed {}, other model {}, "
-             "duplicate {}, reordered {})\n",
-             c.data_packets, sensor.data_port, c.decoded_packets, c.malformed_packets,
-             c.model_mismatch_packets, c.duplicate_packets, c.reordered_packets);
+  fmt::print(
+      "data packets:      {} on port {} (decoded {}, malformed {}, other model {}, "
+      "duplicate {}, reordered {})\n",
+      c.data_packets, sensor.data_port, c.decoded_packets, c.malformed_packets,
+      c.model_mismatch_packets, c.duplicate_packets, c.reordered_packets);
   if (c.malformed_packets > 0) {
-    fmt::print("  malformed:       wrong size {}, bad block flag {}, unknown return mode {}, "
-               "bad azimuth {}\n",
-               c.wrong_size, c.bad_block_flag, c.unknown_return_mode, c.bad_azimuth);
+    fmt::print(
+        "  malformed:       wrong size {}, bad block flag {}, unknown return mode {}, "
+        "bad azimuth {}\n",
+        c.wrong_size, c.bad_block_flag, c.unknown_return_mode, c.bad_azimuth);
   }
   fmt::print("position packets:  {} on port {} (malformed {})\n", position.packets,
              sensor.position_port, position.malformed);
@@ -125,10 +127,11 @@ void run_info(const InfoArgs& args) {
   fmt::print("model:             configured {}; detected {}\n", configured, detected);
   if (w.product_mismatch) {
     const auto named = model_from_product_id(w.product_id_seen);
-    fmt::print("  product byte:    0x{:02x} ({}), not the configured {}'s 0x{:02x}; real sensors "
-               "report wrong codes, so timing decides\n",
-               w.product_id_seen, named ? std::string(model_name(*named)) : "unknown",
-               configured, product_id(sensor.stream.calibration.model));
+    fmt::print(
+        "  product byte:    0x{:02x} ({}), not the configured {}'s 0x{:02x}; real sensors "
+        "report wrong codes, so timing decides\n",
+        w.product_id_seen, named ? std::string(model_name(*named)) : "unknown", configured,
+        product_id(sensor.stream.calibration.model));
   }
   fmt::print("return mode:       {}{}\n",
              stream.return_mode() ? return_mode_name(*stream.return_mode()) : "none",
@@ -150,10 +153,11 @@ void run_info(const InfoArgs& args) {
   fmt::print("time source:       {}\n", time_source(position));
   if (position.last_fix) {
     const GprmcFix& f = *position.last_fix;
-    fmt::print("GPS fix:           {} {:02d}:{:02d}:{:05.2f} UTC {:04d}-{:02d}-{:02d}, lat {:.6f} "
-               "lon {:.6f}{}\n",
-               f.valid ? "valid" : "invalid", f.hour, f.minute, f.second, f.year, f.month, f.day,
-               f.latitude_deg, f.longitude_deg, f.checksum_ok ? "" : " (NMEA checksum failed)");
+    fmt::print(
+        "GPS fix:           {} {:02d}:{:02d}:{:05.2f} UTC {:04d}-{:02d}-{:02d}, lat {:.6f} "
+        "lon {:.6f}{}\n",
+        f.valid ? "valid" : "invalid", f.hour, f.minute, f.second, f.year, f.month, f.day,
+        f.latitude_deg, f.longitude_deg, f.checksum_ok ? "" : " (NMEA checksum failed)");
   } else {
     fmt::print("GPS fix:           none\n");
   }
@@ -163,8 +167,9 @@ void run_info(const InfoArgs& args) {
 
 void add_info_command(CLI::App& app) {
   auto args = std::make_shared<InfoArgs>();
-  CLI::App* cmd = app.add_subcommand("info", "Summarise a Velodyne capture: model, return mode, "
-                                             "RPM, packet counts, losses, time source");
+  CLI::App* cmd = app.add_subcommand("info",
+                                     "Summarise a Velodyne capture: model, return mode, "
+                                     "RPM, packet counts, losses, time source");
   cmd->add_option("pcap", args->pcap, "Capture file (pcap or pcapng)")
       ->required()
       ->check(CLI::ExistingFile);

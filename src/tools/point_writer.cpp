@@ -9,7 +9,8 @@ namespace sightline::tools {
 namespace {
 
 bool ends_with(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 // Room for the largest vertex count, so the header can be patched in place at close().
@@ -47,15 +48,17 @@ PointWriter::PointWriter(const std::string& path) : path_(path) {
     throw std::runtime_error("cannot create " + path + ": " + std::strerror(errno));
   }
   if (ply_) {
-    std::fputs("ply\nformat binary_little_endian 1.0\ncomment sightline decode; LiDAR frame "
-               "REP 103, metres\nelement vertex ",
-               file_);
+    std::fputs(
+        "ply\nformat binary_little_endian 1.0\ncomment sightline decode; LiDAR frame "
+        "REP 103, metres\nelement vertex ",
+        file_);
     vertex_count_offset_ = std::ftell(file_);
     std::fprintf(file_, "%-*d\n", kCountWidth, 0);
-    std::fputs("property float x\nproperty float y\nproperty float z\nproperty uchar intensity\n"
-               "property uchar ring\nproperty double time\nproperty float azimuth\n"
-               "property uchar return\nproperty uint scan\nend_header\n",
-               file_);
+    std::fputs(
+        "property float x\nproperty float y\nproperty float z\nproperty uchar intensity\n"
+        "property uchar ring\nproperty double time\nproperty float azimuth\n"
+        "property uchar return\nproperty uint scan\nend_header\n",
+        file_);
   } else {
     std::fputs("scan,packet,firing,x,y,z,intensity,ring,time,azimuth,return\n", file_);
   }
@@ -82,8 +85,9 @@ void PointWriter::write(const Scan& scan) {
         append(out, static_cast<std::uint8_t>(p.return_type));
         append(out, static_cast<std::uint32_t>(scan.index));
       } else {
-        fmt::format_to(std::back_inserter(out), "{},{},{},{:.6f},{:.6f},{:.6f},{},{},{:.6f},{:.4f},{}\n",
-                       scan.index, f.packet_index, static_cast<int>(p.firing), p.x, p.y, p.z,
+        fmt::format_to(std::back_inserter(out),
+                       "{},{},{},{:.6f},{:.6f},{:.6f},{},{},{:.6f},{:.4f},{}\n", scan.index,
+                       f.packet_index, static_cast<int>(p.firing), p.x, p.y, p.z,
                        static_cast<int>(p.intensity), static_cast<int>(p.ring), p.time_s,
                        p.azimuth_deg, return_type_name(p.return_type));
       }

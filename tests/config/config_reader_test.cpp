@@ -50,16 +50,17 @@ TEST(ConfigReader, CalibrationOverrideNeedsOneValuePerLaser) {
   EXPECT_NE(e.find("test.yaml:3: sensor.calibration.elevation_deg: must hold exactly 16"),
             std::string::npos)
       << e;
-  const SightlineConfig ok = parse_config(Section::load_string(
-      "sensor:\n  model: vlp16\n  calibration:\n    vertical_offset_mm: "
-      "[0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,5]\n",
-      "ok.yaml"));
+  const SightlineConfig ok = parse_config(
+      Section::load_string("sensor:\n  model: vlp16\n  calibration:\n    vertical_offset_mm: "
+                           "[0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,5]\n",
+                           "ok.yaml"));
   EXPECT_DOUBLE_EQ(ok.sensor.stream.calibration.lasers[15].vertical_offset_m, 0.005);
 }
 
 TEST(ConfigReader, WrongTypesAndBrokenYamlAreReported) {
-  EXPECT_NE(error_of("sensor:\n  data_port: lots\n").find("test.yaml:2: sensor.data_port: must be "
-                                                          "an integer"),
+  EXPECT_NE(error_of("sensor:\n  data_port: lots\n")
+                .find("test.yaml:2: sensor.data_port: must be "
+                      "an integer"),
             std::string::npos);
   EXPECT_NE(error_of("sensor: [1, 2\n").find("not valid YAML"), std::string::npos);
   EXPECT_NE(error_of("sensor: 5\n").find("sensor: must be a mapping"), std::string::npos);

@@ -232,8 +232,8 @@ TEST_F(CaptureFile, NanosecondStampsAndPcapng) {
   ASSERT_TRUE(ns.next(d));
   EXPECT_NEAR(d.time_s, 1700000000.123456789, 1e-7);
 
-  PcapReader ng(write(pcapng({ethernet(ipv4(udp(2368, kPayload)), 0x0800),
-                              ethernet(ipv4(udp(2368, kPayload)), 0x0800)})));
+  PcapReader ng(write(pcapng(
+      {ethernet(ipv4(udp(2368, kPayload)), 0x0800), ethernet(ipv4(udp(2368, kPayload)), 0x0800)})));
   ASSERT_TRUE(ng.next(d));
   EXPECT_NEAR(d.time_s, 1700000000.5, 1e-6);
   EXPECT_EQ(Bytes(d.payload.begin(), d.payload.end()), kPayload);
@@ -265,8 +265,8 @@ TEST_F(CaptureFile, RewindStartsAgain) {
 }
 
 TEST_F(CaptureFile, NonCaptureAndEmptyFilesNameTheFile) {
-  const std::string text = write(Bytes{'h', 'e', 'l', 'l', 'o', '\n', 0, 0, 0, 0, 0, 0, 0, 0, 0,
-                                       0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+  const std::string text = write(Bytes{'h', 'e', 'l', 'l', 'o', '\n', 0, 0, 0, 0, 0, 0, 0,
+                                       0,   0,   0,   0,   0,   0,    0, 0, 0, 0, 0, 0});
   try {
     PcapReader reader(text);
     FAIL() << "a text file opened as a capture";

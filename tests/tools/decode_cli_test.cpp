@@ -38,8 +38,9 @@ std::string temp(const std::string& name) {
 
 TEST(DecodeCli, CsvHasTheFixedColumnsAndEveryPoint) {
   const std::string out = temp("all.csv");
-  const Result r = run("decode --pcap " + sightline::test::real_capture_path("velodyne_vlp16.pcap") +
-                       " --all --out " + out);
+  const Result r =
+      run("decode --pcap " + sightline::test::real_capture_path("velodyne_vlp16.pcap") +
+          " --all --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(out);
   std::string header;
@@ -57,8 +58,9 @@ TEST(DecodeCli, CsvHasTheFixedColumnsAndEveryPoint) {
 
 TEST(DecodeCli, OneScanAndPly) {
   const std::string out = temp("scan1.ply");
-  const Result r = run("decode --pcap " + sightline::test::real_capture_path("velodyne_example.pcap") +
-                       " --scan 1 --out " + out);
+  const Result r =
+      run("decode --pcap " + sightline::test::real_capture_path("velodyne_example.pcap") +
+          " --scan 1 --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(out, std::ios::binary);
   std::string magic;
@@ -70,9 +72,8 @@ TEST(DecodeCli, OneScanAndPly) {
 
 TEST(DecodeCli, Hdl32CaptureIsReportedNotDecodedAsVlp16) {
   const std::string out = temp("hdl.csv");
-  const Result r =
-      run("decode --pcap " + sightline::test::real_capture_path("hdl32_example.pcap") +
-          " --all --out " + out);
+  const Result r = run("decode --pcap " + sightline::test::real_capture_path("hdl32_example.pcap") +
+                       " --all --out " + out);
   EXPECT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("fit a hdl32e: try --model hdl32e"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("0 points"), std::string::npos) << r.output;
@@ -86,8 +87,9 @@ TEST(DecodeCli, BadInputGivesAClearErrorAndNonZeroStatus) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.output.find(junk), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("byte offset 0"), std::string::npos) << r.output;
-  const Result ext = run("decode --pcap " + sightline::test::real_capture_path("velodyne_vlp16.pcap") +
-                         " --out " + temp("x.txt"));
+  const Result ext =
+      run("decode --pcap " + sightline::test::real_capture_path("velodyne_vlp16.pcap") + " --out " +
+          temp("x.txt"));
   EXPECT_NE(ext.status, 0);
   EXPECT_NE(ext.output.find(".csv or .ply"), std::string::npos) << ext.output;
   std::filesystem::remove(junk);

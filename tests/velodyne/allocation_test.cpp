@@ -18,8 +18,12 @@ void* operator new(std::size_t size) {
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
   throw std::bad_alloc();
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
 
 namespace sightline {
 namespace {
@@ -40,9 +44,9 @@ TEST(VelodyneAllocations, SteadyStateDecodingAndAssemblyAllocateNothing) {
   const auto feed = [&](int pass) {
     for (std::uint32_t i = 0; i < packets.size(); ++i) {
       std::copy(packets[i].payload.begin(), packets[i].payload.end(), scratch.begin());
-      std::uint32_t ts = static_cast<std::uint32_t>(scratch[1200] | scratch[1201] << 8 |
-                                                    scratch[1202] << 16) |
-                         static_cast<std::uint32_t>(scratch[1203]) << 24;
+      std::uint32_t ts =
+          static_cast<std::uint32_t>(scratch[1200] | scratch[1201] << 8 | scratch[1202] << 16) |
+          static_cast<std::uint32_t>(scratch[1203]) << 24;
       ts += static_cast<std::uint32_t>(pass) * (span_us + 1);
       for (int b = 0; b < 4; ++b) scratch[1200 + b] = static_cast<std::uint8_t>(ts >> (8 * b));
       stream->push(scratch, packets[i].host_time_s + pass * span_us * 1e-6, i, on_scan);

@@ -112,9 +112,9 @@ TEST_F(RealVlp16Packet, RangeGateDropsNearAndFarReturns) {
   ASSERT_EQ(decoder_.decode(packets_[0].payload, 0.0, all), PacketError::kNone);
   const PacketDecoder narrow(default_calibration(SensorModel::kVlp16), RangeGate{3.3, 3.5});
   ASSERT_EQ(narrow.decode(packets_[0].payload, 0.0, gated), PacketError::kNone);
-  const int inside = static_cast<int>(std::count_if(
-      all.points.begin(), all.points.begin() + all.point_count,
-      [](const LidarPoint& p) { return p.range_m >= 3.3F && p.range_m <= 3.5F; }));
+  const int inside = static_cast<int>(
+      std::count_if(all.points.begin(), all.points.begin() + all.point_count,
+                    [](const LidarPoint& p) { return p.range_m >= 3.3F && p.range_m <= 3.5F; }));
   EXPECT_GT(inside, 0);
   EXPECT_LT(inside, all.point_count);
   EXPECT_EQ(gated.point_count, inside);
@@ -154,16 +154,20 @@ TEST(PacketDecoderSynthetic, AzimuthWrapsBetweenBlocks) {
   ASSERT_EQ(out.point_count, 1);
   EXPECT_NEAR(out.points[0].azimuth_deg, 359.8, 1e-4);
   // Azimuth 359.8 deg, elevation -15 deg, 10 m: clockwise azimuth means y = +r cos w sin(0.2)
-  EXPECT_NEAR(out.points[0].x, 10.0 * std::cos(-15 * std::numbers::pi / 180) * std::cos(359.8 * std::numbers::pi / 180),
-              1e-4);
-  EXPECT_NEAR(out.points[0].y, -10.0 * std::cos(-15 * std::numbers::pi / 180) * std::sin(359.8 * std::numbers::pi / 180),
-              1e-4);
+  EXPECT_NEAR(
+      out.points[0].x,
+      10.0 * std::cos(-15 * std::numbers::pi / 180) * std::cos(359.8 * std::numbers::pi / 180),
+      1e-4);
+  EXPECT_NEAR(
+      out.points[0].y,
+      -10.0 * std::cos(-15 * std::numbers::pi / 180) * std::sin(359.8 * std::numbers::pi / 180),
+      1e-4);
   EXPECT_NEAR(out.firings[1].azimuth_deg, 359.8, 1e-4);
 }
 
 TEST(PacketDecoderSynthetic, InterpolatedAzimuthPastTheLastBlockWraps) {
   auto p = synthetic_packet(ReturnMode::kStrongest, 35560, 40);  // block 11 at 359.99 - ...
-  set_channel(p, 11, 31, 5000, 10);  // last laser of the last sequence
+  set_channel(p, 11, 31, 5000, 10);                              // last laser of the last sequence
   const PacketDecoder decoder(default_calibration(SensorModel::kVlp16), RangeGate{});
   DecodedPacket out;
   ASSERT_EQ(decoder.decode(p, 0.0, out), PacketError::kNone);

@@ -49,7 +49,8 @@ TEST(PositionPacket, VlpPacketWithoutGpsHasNoSentence) {
 }
 
 TEST(PositionPacket, BadChecksumAndBadPacketsAreReported) {
-  const auto fix = parse_gprmc("$GPRMC,220243,A,3708.5809,N,12139.7813,W,028.8,158.3,111212,,,D*04");
+  const auto fix =
+      parse_gprmc("$GPRMC,220243,A,3708.5809,N,12139.7813,W,028.8,158.3,111212,,,D*04");
   ASSERT_TRUE(fix.has_value());
   EXPECT_FALSE(fix->checksum_ok);
   EXPECT_FALSE(parse_gprmc("$GPGGA,1,2,3").has_value());

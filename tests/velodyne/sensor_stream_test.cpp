@@ -43,7 +43,8 @@ Collected run(const std::vector<CapturedDatagram>& packets, const SensorStreamOp
 }
 
 std::vector<CapturedDatagram> vlp16_packets() {
-  return test::data_packets(test::read_ethernet_udp(test::real_capture_path("velodyne_vlp16.pcap")));
+  return test::data_packets(
+      test::read_ethernet_udp(test::real_capture_path("velodyne_vlp16.pcap")));
 }
 
 std::size_t total_points(const Collected& c) {
@@ -116,8 +117,8 @@ TEST(SensorStream, ProductMismatchIsReportedOnceAndTimingDecides) {
 }
 
 TEST(SensorStream, Hdl32CaptureIsNotTurnedIntoVlp16Points) {
-  const auto packets = test::data_packets(
-      test::read_ethernet_udp(test::real_capture_path("hdl32_example.pcap")));
+  const auto packets =
+      test::data_packets(test::read_ethernet_udp(test::real_capture_path("hdl32_example.pcap")));
   ASSERT_EQ(packets.size(), 876U);
   const Collected as_vlp16 = run(packets, vlp16_options());
   EXPECT_TRUE(as_vlp16.warnings.model_mismatch);

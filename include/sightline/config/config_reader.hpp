@@ -40,8 +40,8 @@ class Section {
   std::string choice(std::string_view key, const std::string& fallback,
                      const std::vector<std::string>& allowed);
   // A sequence of numbers each in [min, max]; `size` 0 accepts any length.
-  std::vector<double> numbers(std::string_view key, const std::vector<double>& fallback,
-                              double min, double max, std::size_t size = 0);
+  std::vector<double> numbers(std::string_view key, const std::vector<double>& fallback, double min,
+                              double max, std::size_t size = 0);
   // A nested mapping; a missing key gives an empty section (all defaults).
   Section child(std::string_view key);
   // Throws if the mapping holds a key no getter asked for. Call once a parser is done.

@@ -15,11 +15,11 @@ enum class ReturnType : std::uint8_t { kStrongest = 1, kLast = 2, kBoth = 3 };
 
 struct LidarPoint {
   double time_s = 0.0;  // absolute time of this laser's firing [s]
-  float x = 0.0F;  // [m]
-  float y = 0.0F;  // [m]
-  float z = 0.0F;  // [m]
+  float x = 0.0F;       // [m]
+  float y = 0.0F;       // [m]
+  float z = 0.0F;       // [m]
   float range_m = 0.0F;
-  float azimuth_deg = 0.0F;  // [0, 360), per point (interpolated within the block)
+  float azimuth_deg = 0.0F;    // [0, 360), per point (interpolated within the block)
   std::uint8_t intensity = 0;  // calibrated reflectivity byte
   std::uint8_t ring = 0;       // 0 = lowest elevation
   ReturnType return_type = ReturnType::kStrongest;

@@ -73,6 +73,10 @@ class PacketDecoder {
   PacketError decode(std::span<const std::uint8_t> bytes, double hour_start_s,
                      DecodedPacket& out) const;
 
+  // Decodes a packet whose header read_packet_header has just read and accepted.
+  void decode_checked(std::span<const std::uint8_t> bytes, const PacketHeader& header,
+                      double hour_start_s, DecodedPacket& out) const;
+
   const SensorCalibration& calibration() const { return calibration_; }
 
  private:
@@ -84,21 +88,40 @@ class PacketDecoder {
     std::uint8_t sequence_in_block = 0;
     bool starts_sequence = false;
     float block_fraction = 0.0F;  // time into the block / block duration
-    double offset_in_block_us = 0.0;
+    double offset_in_block_s = 0.0;
   };
 
+  void start_firings(int azimuth_cdeg, int step_cdeg, double block_time_s,
+                     DecodedPacket& out) const;
   void decode_single(const std::uint8_t* bytes, DecodedPacket& out) const;
   void decode_dual(const std::uint8_t* bytes, DecodedPacket& out) const;
-  void emit_point(const std::uint8_t* channel, int channel_index, float azimuth_cdeg,
-                  double time_s, int firing, ReturnType type, DecodedPacket& out) const;
+  struct CosSin {
+    float cos = 1.0F;
+    float sin = 0.0F;
+  };
+  // What the channel loop writes to, held in locals so the compiler keeps it in registers.
+  struct PointSink {
+    LidarPoint* points;
+    int count;
+    std::uint32_t* masks;
+    const CosSin* trig;
+    std::uint16_t min_distance;
+    std::uint16_t max_distance;
+    float resolution;
+  };
+  void emit_point(const std::uint8_t* channel, const ChannelGeometry& g, float azimuth_cdeg,
+                  double time_s, int firing, ReturnType type, PointSink& sink) const;
+  void finish_packet(const PointSink& sink, DecodedPacket& out) const;
 
   SensorCalibration calibration_;
   FiringTiming timing_;
-  float min_range_m_;
-  float max_range_m_;
+  float distance_resolution_;
+  std::uint16_t min_distance_;  // range gate in raw distance counts
+  std::uint16_t max_distance_;
+  double block_duration_s_;
+  double sequence_period_s_;
   std::array<ChannelGeometry, 32> channels_{};
-  std::vector<float> cos_table_;  // per 0.01 deg
-  std::vector<float> sin_table_;
+  std::vector<CosSin> trig_;  // per 0.01 deg of azimuth
 };
 
 }  // namespace sightline

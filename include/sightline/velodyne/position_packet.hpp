@@ -15,9 +15,9 @@ const char* pps_status_name(PpsStatus status);
 struct GprmcFix {
   int hour = 0, minute = 0;
   double second = 0.0;
-  bool valid = false;  // status field 'A'
-  double latitude_deg = 0.0;   // north positive
-  double longitude_deg = 0.0;  // east positive
+  bool valid = false;                // status field 'A'
+  double latitude_deg = 0.0;         // north positive
+  double longitude_deg = 0.0;        // east positive
   int day = 0, month = 0, year = 0;  // year as four digits, 0 if the date field is empty
   bool checksum_ok = false;
 };
@@ -25,8 +25,8 @@ struct GprmcFix {
 struct PositionPacket {
   std::uint32_t timestamp_us = 0;  // past the hour
   PpsStatus pps = PpsStatus::kAbsent;
-  std::string_view nmea;           // into the caller's buffer, without CR/LF; empty if none
-  std::optional<GprmcFix> gprmc;   // when the sentence is a well-formed $GPRMC
+  std::string_view nmea;          // into the caller's buffer, without CR/LF; empty if none
+  std::optional<GprmcFix> gprmc;  // when the sentence is a well-formed $GPRMC
 };
 
 enum class PositionError : std::uint8_t { kNone, kWrongSize, kBadPpsStatus };

@@ -77,6 +77,7 @@ class SensorStream {
   enum class Fit { kUnknown, kFits, kOther };
   struct Held {
     std::array<std::uint8_t, velodyne_layout::kDataPacketSize> bytes{};
+    PacketHeader header;
     double host_time_s = 0.0;
     std::uint32_t packet_index = 0;
     bool valid = false;
@@ -88,10 +89,11 @@ class SensorStream {
                  SensorModel model) const;
   std::optional<SensorModel> model_fitting(const PacketHeader& previous,
                                            const PacketHeader& current) const;
-  void hold(std::span<const std::uint8_t> payload, double host_time_s, std::uint32_t index);
+  void hold(std::span<const std::uint8_t> payload, const PacketHeader& header, double host_time_s,
+            std::uint32_t index);
   template <class OnScan>
-  void decode_and_assemble(std::span<const std::uint8_t> payload, double host_time_s,
-                           std::uint32_t packet_index, OnScan&& on_scan);
+  void decode_and_assemble(std::span<const std::uint8_t> payload, const PacketHeader& header,
+                           double host_time_s, std::uint32_t packet_index, OnScan&& on_scan);
   std::uint32_t count_lost(const PacketHeader& header);
   // Time from a to b going forward on the hour-long timestamp clock [us], in [0, 1 h).
   static std::int64_t forward_us(const PacketHeader& a, const PacketHeader& b) {
@@ -138,8 +140,8 @@ void SensorStream::push(std::span<const std::uint8_t> payload, double host_time_
     }
   }
 
-  const Fit fit = have_previous_ ? timing_fit(previous_, header, options_.calibration.model)
-                                 : Fit::kUnknown;
+  const Fit fit =
+      have_previous_ ? timing_fit(previous_, header, options_.calibration.model) : Fit::kUnknown;
   if (fit == Fit::kOther && !warnings_.timing_suggests) {
     warnings_.timing_suggests = model_fitting(previous_, header);
   }
@@ -151,37 +153,37 @@ void SensorStream::push(std::span<const std::uint8_t> payload, double host_time_
       if (fit == Fit::kOther && ++mismatch_streak_ >= 2 && !warnings_.model_mismatch) {
         warnings_.model_mismatch = true;
       }
-      hold(payload, host_time_s, packet_index);
+      hold(payload, header, host_time_s, packet_index);
       return;
     }
     verified_ = true;
     mismatch_streak_ = 0;
     if (held_.valid) {
       held_.valid = false;
-      decode_and_assemble(held_.bytes, held_.host_time_s, held_.packet_index, on_scan);
+      decode_and_assemble(held_.bytes, held_.header, held_.host_time_s, held_.packet_index,
+                          on_scan);
     }
   } else if (fit == Fit::kOther) {
     if (++mismatch_streak_ >= options_.mismatch_tolerance) {
       verified_ = false;
       warnings_.model_mismatch = true;
       ++counters_.model_mismatch_packets;
-      hold(payload, host_time_s, packet_index);
+      hold(payload, header, host_time_s, packet_index);
       return;
     }
   } else {
     mismatch_streak_ = 0;
   }
-  decode_and_assemble(payload, host_time_s, packet_index, on_scan);
+  decode_and_assemble(payload, header, host_time_s, packet_index, on_scan);
 }
 
 template <class OnScan>
-void SensorStream::decode_and_assemble(std::span<const std::uint8_t> payload, double host_time_s,
+void SensorStream::decode_and_assemble(std::span<const std::uint8_t> payload,
+                                       const PacketHeader& header, double host_time_s,
                                        std::uint32_t packet_index, OnScan&& on_scan) {
-  PacketHeader header;
-  read_packet_header(payload, header);
   const std::uint32_t lost = count_lost(header);
   const double hour_start = nearest_hour_start_s(header.timestamp_us, host_time_s);
-  decoder_.decode(payload, hour_start, packet_);
+  decoder_.decode_checked(payload, header, hour_start, packet_);
   ++counters_.decoded_packets;
   counters_.points += static_cast<std::uint64_t>(packet_.point_count);
   assembler_.add(packet_, packet_index, lost, [&](const Scan& scan) {
@@ -196,10 +198,11 @@ template <class OnScan>
 void SensorStream::finish(OnScan&& on_scan) {
   if (held_.valid) {
     held_.valid = false;
-    const bool named = held_.bytes[velodyne_layout::kProductIdOffset] ==
-                       product_id(options_.calibration.model);
+    const bool named =
+        held_.bytes[velodyne_layout::kProductIdOffset] == product_id(options_.calibration.model);
     if (named && !warnings_.model_mismatch) {
-      decode_and_assemble(held_.bytes, held_.host_time_s, held_.packet_index, on_scan);
+      decode_and_assemble(held_.bytes, held_.header, held_.host_time_s, held_.packet_index,
+                          on_scan);
     } else {
       ++counters_.model_mismatch_packets;
     }

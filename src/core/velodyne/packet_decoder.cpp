@@ -25,7 +25,9 @@ void count_firing_points(DecodedPacket& out) {
   }
 }
 
-int wrap_cdeg(int diff) { return diff < 0 ? diff + kAzimuthUnitsPerTurn : diff; }
+int wrap_cdeg(int diff) {
+  return diff < 0 ? diff + kAzimuthUnitsPerTurn : diff;
+}
 
 std::uint16_t block_azimuth(const std::uint8_t* bytes, int block) {
   return load_u16le(bytes + block * kBlockSize + kBlockAzimuthOffset);
@@ -86,13 +88,17 @@ double nearest_hour_start_s(std::uint32_t timestamp_us, double host_time_s) {
 PacketDecoder::PacketDecoder(const SensorCalibration& calibration, RangeGate gate)
     : calibration_(calibration),
       timing_(firing_timing(calibration.model)),
-      min_range_m_(static_cast<float>(gate.min_range_m)),
-      max_range_m_(static_cast<float>(gate.max_range_m)),
-      cos_table_(kAzimuthUnitsPerTurn + 1),
-      sin_table_(kAzimuthUnitsPerTurn + 1) {
+      distance_resolution_(static_cast<float>(calibration.distance_resolution_m)),
+      min_distance_(static_cast<std::uint16_t>(std::clamp(
+          std::ceil(gate.min_range_m / calibration.distance_resolution_m), 1.0, 65535.0))),
+      max_distance_(static_cast<std::uint16_t>(std::clamp(
+          std::floor(gate.max_range_m / calibration.distance_resolution_m), 0.0, 65535.0))),
+      block_duration_s_(block_duration_us(calibration.model) * 1e-6),
+      sequence_period_s_(firing_timing(calibration.model).sequence_period_us * 1e-6),
+      trig_(kAzimuthUnitsPerTurn + 1) {
   for (int i = 0; i <= kAzimuthUnitsPerTurn; ++i) {
-    cos_table_[i] = static_cast<float>(std::cos(i * kRadPerCdeg));
-    sin_table_[i] = static_cast<float>(std::sin(i * kRadPerCdeg));
+    trig_[i].cos = static_cast<float>(std::cos(i * kRadPerCdeg));
+    trig_[i].sin = static_cast<float>(std::sin(i * kRadPerCdeg));
   }
   // Rings count up from the lowest elevation, whatever the firing order.
   const int lasers = calibration_.laser_count;
@@ -116,15 +122,25 @@ PacketDecoder::PacketDecoder(const SensorCalibration& calibration, RangeGate gat
     g.ring = ring_of_laser[laser];
     g.sequence_in_block = static_cast<std::uint8_t>(sequence);
     g.starts_sequence = laser == 0;
-    g.offset_in_block_us = sequence * timing_.sequence_period_us + laser * timing_.laser_spacing_us;
-    g.block_fraction = static_cast<float>(g.offset_in_block_us / block_us);
+    const double offset_us =
+        sequence * timing_.sequence_period_us + laser * timing_.laser_spacing_us;
+    g.offset_in_block_s = offset_us * 1e-6;
+    g.block_fraction = static_cast<float>(offset_us / block_us);
   }
 }
 
 PacketError PacketDecoder::decode(std::span<const std::uint8_t> bytes, double hour_start_s,
                                   DecodedPacket& out) const {
-  const PacketError error = read_packet_header(bytes, out.header);
+  PacketHeader header;
+  const PacketError error = read_packet_header(bytes, header);
   if (error != PacketError::kNone) return error;
+  decode_checked(bytes, header, hour_start_s, out);
+  return PacketError::kNone;
+}
+
+void PacketDecoder::decode_checked(std::span<const std::uint8_t> bytes, const PacketHeader& header,
+                                   double hour_start_s, DecodedPacket& out) const {
+  out.header = header;
   out.time_s = hour_start_s + out.header.timestamp_us * 1e-6;
   out.point_count = 0;
   out.firing_count = 0;
@@ -133,70 +149,91 @@ PacketError PacketDecoder::decode(std::span<const std::uint8_t> bytes, double ho
   } else {
     decode_single(bytes.data(), out);
   }
-  return PacketError::kNone;
 }
 
-void PacketDecoder::emit_point(const std::uint8_t* channel, int channel_index, float azimuth_cdeg,
-                               double time_s, int firing, ReturnType type,
-                               DecodedPacket& out) const {
+// Inlined into the channel loops: most channels indoors have no return, and a call per channel
+// would cost more than the test that skips it. The point is built in a local and stored whole,
+// so that its byte fields do not make the compiler reload the tables (a char store may alias).
+[[gnu::always_inline]] inline void PacketDecoder::emit_point(const std::uint8_t* channel,
+                                                             const ChannelGeometry& g,
+                                                             float azimuth_cdeg, double time_s,
+                                                             int firing, ReturnType type,
+                                                             PointSink& sink) const {
   const std::uint16_t distance = load_u16le(channel);
-  if (distance == 0) return;  // no return
-  const float range = static_cast<float>(distance * calibration_.distance_resolution_m);
-  if (range < min_range_m_ || range > max_range_m_) return;
-  const ChannelGeometry& g = channels_[channel_index];
+  // Gate on raw counts; min_distance_ >= 1, so a zero distance (no return) never passes.
+  if (distance < sink.min_distance || distance > sink.max_distance) return;
+  const float range = static_cast<float>(distance) * sink.resolution;
   if (azimuth_cdeg >= kAzimuthUnitsPerTurn) azimuth_cdeg -= kAzimuthUnitsPerTurn;
   // Table lookup plus a first-order correction keeps full precision between 0.01 deg steps.
   const int index = static_cast<int>(azimuth_cdeg);
   const float delta = (azimuth_cdeg - static_cast<float>(index)) * static_cast<float>(kRadPerCdeg);
-  const float cos_a = cos_table_[index] - sin_table_[index] * delta;
-  const float sin_a = sin_table_[index] + cos_table_[index] * delta;
+  const float cos_i = sink.trig[index].cos;
+  const float sin_i = sink.trig[index].sin;
+  const float cos_a = cos_i - sin_i * delta;
+  const float sin_a = sin_i + cos_i * delta;
   const float horizontal = range * g.cos_elevation;
-  LidarPoint& p = out.points[out.point_count++];
+  LidarPoint p;
+  p.time_s = time_s;
   p.x = horizontal * cos_a;
   p.y = -horizontal * sin_a;
   p.z = range * g.sin_elevation + g.vertical_offset_m;
   p.range_m = range;
   p.azimuth_deg = azimuth_cdeg * 0.01F;
-  p.time_s = time_s;
   p.intensity = channel[2];
   p.ring = g.ring;
   p.return_type = type;
   p.firing = static_cast<std::uint8_t>(firing);
-  out.firings[firing].return_mask |= 1U << g.ring;
+  sink.points[sink.count++] = p;
+  sink.masks[firing] |= 1U << g.ring;
+}
+
+void PacketDecoder::start_firings(int azimuth_cdeg, int step_cdeg, double block_time_s,
+                                  DecodedPacket& out) const {
+  const int sequences = timing_.sequences_per_block;
+  for (int s = 0; s < sequences; ++s) {
+    FiringInfo& f = out.firings[out.firing_count++];
+    f.time_s = block_time_s + s * sequence_period_s_;
+    int azimuth = azimuth_cdeg + step_cdeg * s / sequences;
+    if (azimuth >= kAzimuthUnitsPerTurn) azimuth -= kAzimuthUnitsPerTurn;
+    f.azimuth_deg = static_cast<float>(azimuth) * 0.01F;
+  }
 }
 
 void PacketDecoder::decode_single(const std::uint8_t* bytes, DecodedPacket& out) const {
   const ReturnType type =
       out.header.return_mode == ReturnMode::kLast ? ReturnType::kLast : ReturnType::kStrongest;
   const int sequences = timing_.sequences_per_block;
+  std::array<std::uint32_t, kMaxFiringsPerPacket> masks{};
+  PointSink sink{out.points.data(),   0, masks.data(), trig_.data(), min_distance_, max_distance_,
+                 distance_resolution_};
+  const ChannelGeometry* geometry = channels_.data();
   int step = 0;
   for (int b = 0; b < kBlocksPerPacket; ++b) {
     const std::uint16_t azimuth = block_azimuth(bytes, b);
     // The last block has no successor: it keeps the previous block's step.
     if (b + 1 < kBlocksPerPacket) step = wrap_cdeg(block_azimuth(bytes, b + 1) - azimuth);
     const std::uint8_t* channels = bytes + b * kBlockSize + kBlockChannelsOffset;
-    const double block_time = out.time_s + b * sequences * timing_.sequence_period_us * 1e-6;
-    for (int s = 0; s < sequences; ++s) {
-      FiringInfo& f = out.firings[out.firing_count++];
-      f.time_s = block_time + s * timing_.sequence_period_us * 1e-6;
-      f.azimuth_deg = static_cast<float>(
-          std::fmod(azimuth + step * static_cast<double>(s) / sequences, 36000.0) * 0.01);
-      f.return_mask = 0;
-    }
+    const double block_time = out.time_s + b * block_duration_s_;
+    start_firings(azimuth, step, block_time, out);
+    const auto az = static_cast<float>(azimuth);
+    const auto step_f = static_cast<float>(step);
     for (int c = 0; c < kChannelsPerBlock; ++c) {
-      const ChannelGeometry& g = channels_[c];
+      const ChannelGeometry& g = geometry[c];
       const int firing = b * sequences + g.sequence_in_block;
-      if (g.starts_sequence) out.firings[firing].first_point = static_cast<std::uint16_t>(out.point_count);
-      emit_point(channels + c * kChannelSize, c,
-                 static_cast<float>(azimuth) + static_cast<float>(step) * g.block_fraction,
-                 block_time + g.offset_in_block_us * 1e-6, firing, type, out);
+      if (g.starts_sequence)
+        out.firings[firing].first_point = static_cast<std::uint16_t>(sink.count);
+      emit_point(channels + c * kChannelSize, g, az + step_f * g.block_fraction,
+                 block_time + g.offset_in_block_s, firing, type, sink);
     }
   }
-  count_firing_points(out);
+  finish_packet(sink, out);
 }
 
 void PacketDecoder::decode_dual(const std::uint8_t* bytes, DecodedPacket& out) const {
-  const int sequences = timing_.sequences_per_block;
+  std::array<std::uint32_t, kMaxFiringsPerPacket> masks{};
+  PointSink sink{out.points.data(),   0, masks.data(), trig_.data(), min_distance_, max_distance_,
+                 distance_resolution_};
+  const ChannelGeometry* geometry = channels_.data();
   int step = 0;
   for (int b = 0; b < kBlocksPerPacket; b += 2) {
     // The even block holds the last return, the odd one the strongest (or second strongest).
@@ -204,31 +241,32 @@ void PacketDecoder::decode_dual(const std::uint8_t* bytes, DecodedPacket& out) c
     if (b + 2 < kBlocksPerPacket) step = wrap_cdeg(block_azimuth(bytes, b + 2) - azimuth);
     const std::uint8_t* last = bytes + b * kBlockSize + kBlockChannelsOffset;
     const std::uint8_t* strongest = last + kBlockSize;
-    const double block_time = out.time_s + (b / 2) * sequences * timing_.sequence_period_us * 1e-6;
+    const double block_time = out.time_s + (b / 2) * block_duration_s_;
     const int first_firing = out.firing_count;
-    for (int s = 0; s < sequences; ++s) {
-      FiringInfo& f = out.firings[out.firing_count++];
-      f.time_s = block_time + s * timing_.sequence_period_us * 1e-6;
-      f.azimuth_deg = static_cast<float>(
-          std::fmod(azimuth + step * static_cast<double>(s) / sequences, 36000.0) * 0.01);
-      f.return_mask = 0;
-    }
+    start_firings(azimuth, step, block_time, out);
     for (int c = 0; c < kChannelsPerBlock; ++c) {
-      const ChannelGeometry& g = channels_[c];
+      const ChannelGeometry& g = geometry[c];
       const int firing = first_firing + g.sequence_in_block;
-      if (g.starts_sequence) out.firings[firing].first_point = static_cast<std::uint16_t>(out.point_count);
+      if (g.starts_sequence)
+        out.firings[firing].first_point = static_cast<std::uint16_t>(sink.count);
       const float az = static_cast<float>(azimuth) + static_cast<float>(step) * g.block_fraction;
-      const double time = block_time + g.offset_in_block_us * 1e-6;
+      const double time = block_time + g.offset_in_block_s;
       const std::uint8_t* l = last + c * kChannelSize;
       const std::uint8_t* s = strongest + c * kChannelSize;
       if (load_u16le(l) == load_u16le(s)) {
-        emit_point(l, c, az, time, firing, ReturnType::kBoth, out);
+        emit_point(l, g, az, time, firing, ReturnType::kBoth, sink);
       } else {
-        emit_point(l, c, az, time, firing, ReturnType::kLast, out);
-        emit_point(s, c, az, time, firing, ReturnType::kStrongest, out);
+        emit_point(l, g, az, time, firing, ReturnType::kLast, sink);
+        emit_point(s, g, az, time, firing, ReturnType::kStrongest, sink);
       }
     }
   }
+  finish_packet(sink, out);
+}
+
+void PacketDecoder::finish_packet(const PointSink& sink, DecodedPacket& out) const {
+  out.point_count = sink.count;
+  for (int f = 0; f < out.firing_count; ++f) out.firings[f].return_mask = sink.masks[f];
   count_firing_points(out);
 }
 

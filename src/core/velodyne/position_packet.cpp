@@ -1,7 +1,7 @@
 #include "sightline/velodyne/position_packet.hpp"
 
-#include <array>
 #include <algorithm>
+#include <array>
 #include <charconv>
 
 #include "sightline/velodyne/packet_layout.hpp"

@@ -5,19 +5,19 @@ namespace {
 
 // VLP-16 User Manual 63-9243 Rev D, Table 9-1: elevation [deg] and vertical correction [mm]
 // by laser id (firing order).
-constexpr std::array<double, 16> kVlp16ElevationDeg = {-15, 1,  -13, 3,  -11, 5,  -9, 7,
-                                                       -7,  9,  -5,  11, -3,  13, -1, 15};
-constexpr std::array<double, 16> kVlp16OffsetMm = {11.2, -0.7, 9.7,  -2.2, 8.1,  -3.7, 6.6, -5.1,
-                                                   5.1,  -6.6, 3.7,  -8.1, 2.2,  -9.7, 0.7, -11.2};
+constexpr std::array<double, 16> kVlp16ElevationDeg = {-15, 1, -13, 3,  -11, 5,  -9, 7,
+                                                       -7,  9, -5,  11, -3,  13, -1, 15};
+constexpr std::array<double, 16> kVlp16OffsetMm = {11.2, -0.7, 9.7, -2.2, 8.1, -3.7, 6.6, -5.1,
+                                                   5.1,  -6.6, 3.7, -8.1, 2.2, -9.7, 0.7, -11.2};
 // Puck Hi-Res (VLP-16 Hi-Res) manual, same table layout: +-10 deg in 1.33 deg steps.
-constexpr std::array<double, 16> kHiResElevationDeg = {-10.00, 0.67,  -8.67, 2.00, -7.33, 3.33,
-                                                       -6.00,  4.67,  -4.67, 6.00, -3.33, 7.33,
-                                                       -2.00,  8.67,  -0.67, 10.00};
-constexpr std::array<double, 16> kHiResOffsetMm = {7.4,  -0.9, 6.5,  -1.8, 5.5,  -2.7, 4.6, -3.7,
-                                                   3.7,  -4.6, 2.7,  -5.5, 1.8,  -6.5, 0.9, -7.4};
+constexpr std::array<double, 16> kHiResElevationDeg = {-10.00, 0.67, -8.67, 2.00, -7.33, 3.33,
+                                                       -6.00,  4.67, -4.67, 6.00, -3.33, 7.33,
+                                                       -2.00,  8.67, -0.67, 10.00};
+constexpr std::array<double, 16> kHiResOffsetMm = {7.4, -0.9, 6.5, -1.8, 5.5, -2.7, 4.6, -3.7,
+                                                   3.7, -4.6, 2.7, -5.5, 1.8, -6.5, 0.9, -7.4};
 // HDL-32E User Manual, laser elevation table (laser id order); no vertical corrections.
 constexpr std::array<double, 32> kHdl32ElevationDeg = {
-    -30.67, -9.33,  -29.33, -8.00,  -28.00, -6.67,  -26.67, -5.33,  -25.33, -4.00, -24.00,
+    -30.67, -9.33,  -29.33, -8.00,  -28.00, -6.67,  -26.67, -5.33,  -25.33, -4.00,  -24.00,
     -2.67,  -22.67, -1.33,  -21.33, 0.00,   -20.00, 1.33,   -18.67, 2.67,   -17.33, 4.00,
     -16.00, 5.33,   -14.67, 6.67,   -13.33, 8.00,   -12.00, 9.33,   -10.67, 10.67};
 

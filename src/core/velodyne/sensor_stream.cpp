@@ -14,9 +14,7 @@ constexpr std::int64_t kMaxComparableGapUs = 100'000;
 }  // namespace
 
 SensorStream::SensorStream(const SensorStreamOptions& options)
-    : options_(options),
-      decoder_(options.calibration, options.range),
-      assembler_([&] {
+    : options_(options), decoder_(options.calibration, options.range), assembler_([&] {
         ScanAssemblerOptions a = options.assembler;
         a.ring_count = options.calibration.laser_count;
         return a;
@@ -44,8 +42,7 @@ bool SensorStream::admit(std::span<const std::uint8_t> payload, PacketHeader& he
       ++counters_.malformed_packets;
       return false;
   }
-  if (header.product_id != product_id(options_.calibration.model) &&
-      !warnings_.product_mismatch) {
+  if (header.product_id != product_id(options_.calibration.model) && !warnings_.product_mismatch) {
     warnings_.product_mismatch = true;
     warnings_.product_id_seen = header.product_id;
   }
@@ -78,9 +75,10 @@ SensorStream::Fit SensorStream::timing_fit(const PacketHeader& previous,
   return spacing_fits && step_fits && rpm_fits ? Fit::kFits : Fit::kOther;
 }
 
-void SensorStream::hold(std::span<const std::uint8_t> payload, double host_time_s,
-                        std::uint32_t index) {
+void SensorStream::hold(std::span<const std::uint8_t> payload, const PacketHeader& header,
+                        double host_time_s, std::uint32_t index) {
   std::copy(payload.begin(), payload.end(), held_.bytes.begin());
+  held_.header = header;
   held_.host_time_s = host_time_s;
   held_.packet_index = index;
   held_.valid = true;

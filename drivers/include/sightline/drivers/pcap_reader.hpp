@@ -23,9 +23,9 @@ class PcapError : public std::runtime_error {
 struct PcapCounters {
   std::uint64_t records = 0;
   std::uint64_t udp_datagrams = 0;
-  std::uint64_t foreign = 0;       // not IP, or IP but not UDP
-  std::uint64_t fragments = 0;     // IP fragments (a VLP-16 packet never needs one)
-  std::uint64_t truncated = 0;     // record shorter than the headers or lengths it declares
+  std::uint64_t foreign = 0;    // not IP, or IP but not UDP
+  std::uint64_t fragments = 0;  // IP fragments (a VLP-16 packet never needs one)
+  std::uint64_t truncated = 0;  // record shorter than the headers or lengths it declares
   std::uint64_t unsupported_link = 0;
   std::uint64_t ip_length_mismatch = 0;  // IPv4 length beyond the frame; UDP length used instead
 };

@@ -18,11 +18,11 @@ namespace sightline::drivers {
 
 struct UdpSourceOptions {
   std::string bind_address = "0.0.0.0";
-  std::uint16_t data_port = 2368;     // 0: let the kernel choose (tests)
+  std::uint16_t data_port = 2368;      // 0: let the kernel choose (tests)
   std::uint16_t position_port = 8308;  // 0: let the kernel choose (tests)
   std::string allowed_source;          // empty: any sender
   int receive_buffer_bytes = 4 << 20;
-  int batch = 32;                      // datagrams per recvmmsg call
+  int batch = 32;  // datagrams per recvmmsg call
 };
 
 struct UdpCounters {
