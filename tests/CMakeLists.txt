@@ -22,6 +22,7 @@ endfunction()
 
 add_subdirectory(velodyne)
 add_subdirectory(ptz)
+add_subdirectory(planner)
 add_subdirectory(daemon)
 if(NOT SIGHTLINE_CORE_ONLY)
   add_subdirectory(drivers)

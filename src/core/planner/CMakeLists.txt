@@ -1,0 +1,4 @@
+# Waypoint planner and observed-voxel map: standard library and Eigen only.
+sightline_library(sightline_planner
+  SOURCES observed_voxel_map.cpp waypoint_queue.cpp waypoint_planner.cpp
+  PUBLIC_DEPS sightline::sightline_ptz Eigen3::Eigen)

@@ -1,0 +1,130 @@
+// The planner on a small synthetic world: boxes in front of a wall, a camera that captures at
+// the pose the head reports, and a depth callback that ray-casts the same boxes (as the LiDAR
+// range image would). Checks that what was seen is never revisited and what was hidden is.
+#include "sightline/planner/waypoint_planner.hpp"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <vector>
+
+#include "ptz/test_heads.hpp"
+
+namespace sightline::planner {
+namespace {
+
+struct Box {
+  Eigen::Vector3d center;
+  Eigen::Vector3d extent;
+};
+
+// Slab-method ray/box intersection; infinity if the ray misses.
+double hit(const Box& b, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+  double t0 = 0.0;
+  double t1 = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < 3; ++a) {
+    const double lo = b.center[a] - b.extent[a] / 2;
+    const double hi = b.center[a] + b.extent[a] / 2;
+    if (std::abs(d[a]) < 1e-12) {
+      if (o[a] < lo || o[a] > hi) return std::numeric_limits<double>::infinity();
+      continue;
+    }
+    double ta = (lo - o[a]) / d[a];
+    double tb = (hi - o[a]) / d[a];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return std::numeric_limits<double>::infinity();
+  }
+  return t0;
+}
+
+struct World {
+  std::vector<Box> boxes;
+  Eigen::Vector3d camera_origin = Eigen::Vector3d::Zero();
+  double operator()(const Eigen::Vector3d& dir) const {
+    double best = 30.0;  // a wall at 30 m all around
+    for (const Box& b : boxes) best = std::min(best, hit(b, camera_origin, dir));
+    return best;
+  }
+};
+
+PlannerConfig test_config() {
+  PlannerConfig c;
+  c.map.voxel_size_m = 0.2;
+  c.map.capacity = 1 << 18;
+  c.image_fraction = 0.5;
+  c.min_unobserved_voxels = 4;
+  c.frustum_rays_h = 48;
+  c.frustum_rays_v = 32;
+  return c;
+}
+
+ProposalView proposal_of(const Box& b, double t_s) {
+  return {b.center, b.center, b.extent, t_s};  // LiDAR frame = world frame in these tests
+}
+
+TEST(WaypointPlanner, AimsAndQueuesAUniqueProposal) {
+  WaypointPlanner planner(test::fast_visca_head(), test_config());
+  const PlanResult r = planner.plan(proposal_of({{10, 10, 0}, {1, 1, 1}}, 0.0));
+  ASSERT_EQ(r.skip, SkipReason::kNone) << skip_reason_name(r.skip);
+  EXPECT_TRUE(r.unique());
+  EXPECT_NEAR(r.waypoint.pose.pan_deg, 45.0, 1e-9);  // left is positive
+  EXPECT_NEAR(r.waypoint.pose.tilt_deg, 0.0, 1e-9);
+  EXPECT_GT(r.waypoint.pose.zoom, 0.0);
+  EXPECT_EQ(r.coverage.unobserved, r.coverage.voxels);
+  EXPECT_EQ(planner.queue().size(), 1U);
+  // Behind the head beyond its 170 deg pan: out of reach.
+  EXPECT_EQ(planner.plan(proposal_of({{-10, -0.5, 0}, {1, 1, 1}}, 0.0)).skip,
+            SkipReason::kPanOutOfRange);
+}
+
+TEST(WaypointPlanner, CapturedObjectIsSkippedHiddenOneIsNot) {
+  const Box front{{8, 0, 0}, {1.0, 1.0, 1.0}};
+  const Box hidden{{14, 0, 0}, {1.0, 1.0, 1.0}};  // straight behind `front`
+  const Box aside{{0, 8, 0}, {1.0, 1.0, 1.0}};    // 90 deg left, outside the view
+  World world{{front, hidden, aside}};
+  PlannerConfig config = test_config();
+  config.image_fraction = 0.15;  // a wide view that also spans the hidden box's direction
+  WaypointPlanner planner(test::fast_visca_head(), config);
+  const PlanResult first = planner.plan(proposal_of(front, 0.0));
+  ASSERT_TRUE(first.unique());
+  Waypoint w;
+  ASSERT_TRUE(planner.next(0.1, w));
+  planner.mark_observed(Eigen::Isometry3d::Identity(), w.pose, world, 0.2);
+  EXPECT_GT(planner.map().size(), 100U);
+  const PlanResult again = planner.plan(proposal_of(front, 0.3));
+  EXPECT_EQ(again.skip, SkipReason::kAlreadyObserved);
+  EXPECT_LT(again.coverage.unobserved, config.min_unobserved_voxels);
+  // The view ends at the front box's surface: the box behind it stays unobserved.
+  const PlanResult behind = planner.plan(proposal_of(hidden, 0.3));
+  EXPECT_TRUE(behind.unique()) << skip_reason_name(behind.skip);
+  EXPECT_EQ(planner.plan(proposal_of(aside, 0.3)).skip, SkipReason::kNone);
+  EXPECT_EQ(planner.counters().already_observed, 1U);
+}
+
+TEST(WaypointPlanner, NoObservedObjectIsRevisitedOverManyFrames) {
+  // Six objects around the robot re-proposed every frame (as clustering does) for 20 frames.
+  const std::vector<Box> boxes = {
+      {{9, 0, 0}, {0.8, 0.8, 1.2}},     {{6, 6, 0}, {1.0, 0.6, 0.5}},
+      {{0, 10, 1}, {0.5, 0.5, 1.8}},    {{-7, 5, 0}, {1.2, 1.2, 0.6}},
+      {{5, -8, -0.5}, {0.6, 0.6, 0.6}}, {{12, -3, 0.5}, {0.9, 0.4, 1.0}}};
+  World world{boxes};
+  WaypointPlanner planner(test::fast_visca_head(), test_config());
+  std::vector<int> visits(boxes.size(), 0);
+  for (int frame = 0; frame < 20; ++frame) {
+    const double t = frame * 0.5;
+    for (const Box& b : boxes) planner.plan(proposal_of(b, t));
+    Waypoint w;
+    if (!planner.next(t, w)) continue;
+    for (std::size_t i = 0; i < boxes.size(); ++i) {
+      if ((w.center_world - boxes[i].center).norm() < 1e-9) ++visits[i];
+    }
+    planner.mark_observed(Eigen::Isometry3d::Identity(), w.pose, world, t);
+  }
+  for (std::size_t i = 0; i < boxes.size(); ++i) EXPECT_EQ(visits[i], 1) << "object " << i;
+  EXPECT_GT(planner.counters().already_observed, 50U);
+}
+
+}  // namespace
+}  // namespace sightline::planner
