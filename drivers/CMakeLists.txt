@@ -17,7 +17,7 @@ sightline_library(sightline_udp
 # PTZ heads: libserial serial link, VISCA over IP (Boost.Asio), the head driver.
 pkg_check_modules(LIBSERIAL REQUIRED IMPORTED_TARGET libserial)
 sightline_library(sightline_ptz_drivers
-  SOURCES src/serial_port.cpp src/head_driver.cpp src/head_driver_moves.cpp
+  SOURCES src/serial_port.cpp src/visca_ip_link.cpp src/head_driver.cpp src/head_driver_moves.cpp
   INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include
-  PUBLIC_DEPS sightline::sightline_ptz
+  PUBLIC_DEPS sightline::sightline_ptz Boost::headers
   PRIVATE_DEPS PkgConfig::LIBSERIAL)

@@ -6,4 +6,5 @@ sightline_library(sightline_ptz
     pelco_codec.cpp
     head_model.cpp
     waypoint_math.cpp
+    visca_ip.cpp
   PUBLIC_DEPS Eigen3::Eigen)
