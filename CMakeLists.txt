@@ -36,3 +36,5 @@ if(SIGHTLINE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+include(cmake/SightlinePackaging.cmake)

@@ -12,6 +12,7 @@ find_package(Threads REQUIRED)
 sightline_library(sightline_daemon_runtime
   SOURCES
     statsd.cpp
+    statsd_board.cpp
     systemd_notifier.cpp
     rt_setup.cpp
     signal_waiter.cpp

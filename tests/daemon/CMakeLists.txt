@@ -14,4 +14,14 @@ sightline_test(daemon_runtime_test
     cycle_stats_test.cpp
     rotating_file_test.cpp
     odometry_receiver_test.cpp
+    statsd_board_test.cpp
   LIBS sightline::sightline_daemon_runtime)
+
+# sightlined as a process (needs the executable built first).
+sightline_test(sightlined_replay_test
+  SOURCES sightlined_replay_test.cpp)
+add_dependencies(sightlined_replay_test sightlined)
+
+sightline_test(realtime_loop_allocation_test
+  SOURCES realtime_loop_allocation_test.cpp
+  LIBS sightline::sightline_daemon_app)

@@ -1,0 +1,181 @@
+// sightlined as a process on a replay of a real VLP-16 capture: READY through a NOTIFY_SOCKET
+// stand-in, StatsD lines on a loopback listener, the outputs, and a clean exit on SIGTERM.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "daemon/daemon_process.hpp"
+#include "support/real_capture.hpp"
+
+namespace sightline::test {
+namespace {
+
+namespace fs = std::filesystem;
+using std::chrono::milliseconds;
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+std::vector<std::string> read_lines(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return lines_of(ss.str());
+}
+
+class SightlinedReplay : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("sightlined-test-" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    const auto all = read_ethernet_udp(real_capture_path("velodyne_vlp16.pcap"));
+    ASSERT_FALSE(all.empty());
+    data_packets_ = data_packets(all).size();
+    total_packets_ = all.size();
+    // Identity odometry at 100 Hz covering the capture with a second to spare on each side.
+    std::ofstream tum(dir_ / "odom.tum");
+    tum << "# t x y z qx qy qz qw\n" << std::fixed;
+    tum.precision(6);
+    for (double t = all.front().host_time_s - 1.0; t < all.back().host_time_s + 1.0; t += 0.01) {
+      tum << t << " 0 0 0 0 0 0 1\n";
+    }
+    std::ofstream cfg(dir_ / "sightline.yaml");
+    cfg << "sensor:\n  model: vlp16\n"
+           "threads:\n  lock_memory: false\n"
+           "  receiver: {priority: 0}\n  odometry: {priority: 0}\n  realtime: {priority: 0}\n"
+           "  ptz: {priority: 0}\n"
+           "metrics:\n  interval_s: 0.2\n  tags: \"robot:test\"\n";
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(dir_);
+  }
+  std::string log_text() const {
+    std::ifstream in(dir_ / "sightlined.log");
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  }
+
+  fs::path dir_;
+  std::size_t data_packets_ = 0;
+  std::size_t total_packets_ = 0;
+};
+
+TEST_F(SightlinedReplay, NotifiesReadySendsMetricsWritesOutputsAndExitsCleanlyOnSigterm) {
+  auto notify = DatagramListener::unix_socket(dir_ / "notify.sock");
+  auto metrics = DatagramListener::udp_loopback();
+  ASSERT_TRUE(notify.ok());
+  ASSERT_TRUE(metrics.ok());
+  const fs::path out = dir_ / "out";
+  DaemonProcess daemon(
+      {std::string(SIGHTLINE_BINARY_DIR) + "/bin/sightlined", "--config",
+       (dir_ / "sightline.yaml").string(), "--replay", real_capture_path("velodyne_vlp16.pcap"),
+       "--odom", (dir_ / "odom.tum").string(), "--speed", "1", "--out", out.string(), "--metrics",
+       "127.0.0.1:" + std::to_string(metrics.port())},
+      {"NOTIFY_SOCKET=" + (dir_ / "notify.sock").string()}, dir_ / "sightlined.log");
+  ASSERT_TRUE(daemon.started());
+
+  // READY=1 comes once the first packet reached the loop.
+  std::string ready;
+  for (int i = 0; i < 50 && ready.empty(); ++i) {
+    const auto msg = notify.receive(200);
+    if (msg && msg->rfind("READY=1", 0) == 0) ready = *msg;
+  }
+  ASSERT_FALSE(ready.empty()) << log_text();
+  EXPECT_NE(ready.find("STATUS=running"), std::string::npos) << ready;
+
+  // Metrics: collect until every packet of the capture has been counted and the loop has
+  // published its first one-second timing window.
+  const std::regex statsd_line(
+      R"(sightline\.[A-Za-z0-9_.]+:[0-9.]+\|(c|g|ms)\|#robot:test(,[A-Za-z0-9_:.,]+)?)");
+  std::map<std::string, double> counters;
+  std::set<std::string> names;
+  std::size_t datagrams = 0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (std::chrono::steady_clock::now() < deadline &&
+         (counters["sightline.packets.received"] < static_cast<double>(total_packets_) ||
+          counters["sightline.scans"] < 1 || !names.count("sightline.loop.work_us"))) {
+    const auto d = metrics.receive(500);
+    if (!d) continue;
+    ++datagrams;
+    EXPECT_LT(d->size(), 1432U);
+    for (const auto& line : lines_of(*d)) {
+      EXPECT_TRUE(std::regex_match(line, statsd_line)) << line;
+      const auto colon = line.find(':');
+      const auto bar = line.find('|');
+      const std::string name = line.substr(0, colon);
+      names.insert(name);
+      if (line.substr(bar, 3) == "|c|") counters[name] += std::stod(line.substr(colon + 1));
+    }
+  }
+  EXPECT_GT(datagrams, 0U);
+  EXPECT_EQ(counters["sightline.packets.received"], static_cast<double>(total_packets_));
+  EXPECT_EQ(counters["sightline.packets.dropped"], 0.0);
+  EXPECT_EQ(counters["sightline.packets.malformed"], 0.0);
+  for (const char* n :
+       {"sightline.loop.work_us", "sightline.loop.jitter_us", "sightline.queue.depth",
+        "sightline.odometry.age_ms", "sightline.ptz.available", "sightline.process.rss_bytes"}) {
+    EXPECT_TRUE(names.count(n)) << n;
+  }
+
+  // A clean exit on SIGTERM, with STOPPING=1 first and every scan flushed.
+  daemon.signal(SIGTERM);
+  const auto status = daemon.wait(milliseconds(10000));
+  ASSERT_TRUE(status.has_value()) << "sightlined did not exit after SIGTERM\n" << log_text();
+  EXPECT_EQ(*status, 0) << log_text();
+  bool stopping = false;
+  while (const auto msg = notify.receive(100)) {
+    if (msg->rfind("STOPPING=1", 0) == 0) stopping = true;
+  }
+  EXPECT_TRUE(stopping);
+
+  // Every firing of the 84 data packets (24 each) belongs to exactly one scan.
+  const auto scans = read_lines(out / "scans.jsonl");
+  ASSERT_GE(scans.size(), 2U) << log_text();
+  const std::regex scan_re(
+      R"(\{"scan":(\d+),.*"points":(\d+),"firings":(\d+),"partial":(true|false),.*\})");
+  std::size_t firings = 0, points = 0;
+  for (std::size_t i = 0; i < scans.size(); ++i) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_match(scans[i], m, scan_re)) << scans[i];
+    EXPECT_EQ(std::stoul(m[1]), i);
+    points += std::stoul(m[2]);
+    firings += std::stoul(m[3]);
+  }
+  EXPECT_EQ(firings, data_packets_ * 24);
+  EXPECT_GT(points, 10000U);
+  EXPECT_TRUE(fs::exists(out / "proposals.jsonl"));
+  EXPECT_NE(log_text().find("perception frame stage: not wired"), std::string::npos);
+}
+
+TEST_F(SightlinedReplay, CheckConfigPrintsTheEffectiveConfigurationAndRejectsUnknownKeys) {
+  {
+    DaemonProcess ok({std::string(SIGHTLINE_BINARY_DIR) + "/bin/sightlined", "--check-config",
+                      (dir_ / "sightline.yaml").string()},
+                     {}, dir_ / "sightlined.log");
+    EXPECT_EQ(ok.wait(milliseconds(10000)), 0);
+    const std::string text = log_text();
+    EXPECT_NE(text.find("interval_s: 0.2"), std::string::npos) << text;
+    EXPECT_NE(text.find("cycle_us: 5000"), std::string::npos) << text;
+  }
+  std::ofstream(dir_ / "bad.yaml") << "threads:\n  realtime: {priority: 45}\n  cylce_us: 100\n";
+  DaemonProcess bad({std::string(SIGHTLINE_BINARY_DIR) + "/bin/sightlined", "--check-config",
+                     (dir_ / "bad.yaml").string()},
+                    {}, dir_ / "sightlined.log");
+  EXPECT_EQ(bad.wait(milliseconds(10000)), 2);
+  const std::string text = log_text();
+  EXPECT_NE(text.find("bad.yaml:3: threads.cylce_us: unknown key"), std::string::npos) << text;
+}
+
+}  // namespace
+}  // namespace sightline::test
