@@ -56,3 +56,64 @@ odometry_udp:
   port: 9870                   # UDP port
   allowed_source: ""           # only accept poses from this address ("" = any)
   replay_lookahead_s: 1.0      # replay: poses are released this far ahead of the packet clock [s]
+
+# --- perception: accumulation to object proposals (docs/perception.md); the paper's Table 1 ---
+perception:
+  accumulation:
+    window_scans: 10          # N_c: scans in the sliding window
+    max_points_per_scan: 60000   # preallocated per window slot; more points are dropped (counted)
+    min_translation_m: 0.15   # d_min: a scan enters after the robot moved this far [m] ...
+    min_rotation_deg: 30.0    # theta_min: ... or turned this much since the last admitted [deg]
+    frame_rate_hz: 2.0        # f: the window becomes a frame (images, clusters) this often [Hz]
+    deskew: true              # move each point by the pose at its own firing time
+    pose_capacity: 4096       # odometry poses kept (live); replay holds the whole file
+    max_pose_gap_s: 0.25      # interpolating across a longer odometry gap is an error [s]
+  projection:
+    rows: 180                 # range image rows (row 0 = lowest elevation)
+    cols: 1200                # range image columns over 360 deg (column 0 = azimuth 0)
+    elevation_min_deg: -30.0  # bottom edge of the image [deg]
+    elevation_max_deg: 30.0   # top edge of the image [deg]
+    min_range_m: 0.3          # nearer returns (the robot) are not projected [m]
+    max_range_m: 100.0        # farther returns are not projected [m]
+  images:
+    fill: true                # fill empty rows by interpolating the rows above and below
+    fill_max_gap_rows: 6      # never across more empty rows than this
+    fill_max_range_jump: 0.1  # nor across a relative range jump above this (a discontinuity)
+    smooth: true              # masked Gaussian smoothing of range and intensity
+    smooth_kernel_size: 5     # odd kernel width [pixels]
+    smooth_sigma_px: 1.0      # Gaussian sigma [pixels]
+    normal_max_range_jump: 0.1   # neighbours beyond this relative range jump give no normal
+  ground:
+    enabled: true             # Bogoslavskyi-Stachniss ground removal, gravity-aligned
+    min_baseline_m: 0.15      # row inclination over at least this distance (noise robustness) [m]
+    max_baseline_rows: 12     # ... looking at most this many rows down
+    savitzky_golay_window: 5  # 5, 7 or 9: quadratic smoothing of inclination along a column
+    start_angle_deg: 20.0     # seeds in the lowest rows are flatter than this [deg]
+    max_angle_deg: 25.0       # no ground steeper than this [deg]
+    max_angle_step_deg: 5.0   # inclination change between neighbouring ground pixels [deg]
+    max_bend_deg: 8.0         # inclination change against the baseline partner [deg]
+    max_height_step_m: 0.08   # height change between neighbours (plus slope x distance) [m]
+    seed_rows: 8              # seeds are searched among this many lowest valid rows per column
+  labeling:
+    segmentation: full        # depth | depth+intensity | full (--segmentation overrides)
+    beta_min_deg: 14.0        # beta_min: depth angle above which neighbours join [deg]
+    intensity_min: 25.0       # I_min: darker pixels are background (intensity modes)
+    intensity_jump: 60.0      # I_n: neighbours differing more in intensity do not join
+    min_cluster_points: 10    # smaller components are speckle, never reported
+    max_clusters: 2048        # preallocated clusters per frame; more are counted and dropped
+  filters:
+    volume_box: oriented      # oriented (PCA box of the points) | axis_aligned (LiDAR frame)
+    volume_min_m3: 0.01       # V_min [m^3]
+    volume_max_m3: 0.8        # V_max [m^3]
+    points_min: 50            # n_min: pixels of the cluster
+    points_max: 5000          # n_max
+    normal_std_min: 0.01      # sigma: flat walls have less spread of their unit normals
+  proposals:
+    enabled: true             # merge clusters one camera view covers
+    fov_wide_deg: 60.0        # PTZ horizontal field of view, widest zoom [deg]
+    fov_tele_deg: 2.5         # ... longest zoom [deg]
+    aspect: 1.7778            # horizontal / vertical field of view
+    fill_fraction: 0.5        # the view frames the nearer cluster to fill this share
+    max_distance_m: 0.6       # only fragments this close (centre to centre) merge [m]
+    unique_radius_m: 0.5      # a proposal within this of an earlier one is not new [m]
+    max_remembered: 8192      # earlier proposal centres kept for the uniqueness test

@@ -6,6 +6,7 @@ sightline_library(sightline_config
     sensor_config.cpp
     sightline_config.cpp
     daemon_config.cpp
+    perception_config.cpp
   PUBLIC_DEPS sightline::sightline_velodyne yaml-cpp)
 
 # PTZ head profiles (config/heads/*.yaml).

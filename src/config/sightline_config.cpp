@@ -1,11 +1,14 @@
 #include "sightline/config/sightline_config.hpp"
 
+#include "perception_config.hpp"
+
 namespace sightline::config {
 
 SightlineConfig parse_config(Section root) {
   SightlineConfig c;
   c.sensor = parse_sensor_config(root.child("sensor"));
   c.daemon = parse_daemon_config(root);
+  c.perception = parse_perception_config(root.child("perception"));
   root.finish();
   return c;
 }

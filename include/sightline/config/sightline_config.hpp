@@ -5,13 +5,15 @@
 
 #include "sightline/config/daemon_config.hpp"
 #include "sightline/config/sensor_config.hpp"
+#include "sightline/perception/perception_options.hpp"
 
 namespace sightline::config {
 
 struct SightlineConfig {
   std::string source;  // file it was read from
   SensorConfig sensor;
-  DaemonConfig daemon;  // threads, outputs, metrics, odometry_udp
+  DaemonConfig daemon;                       // threads, outputs, metrics, odometry_udp
+  perception::PerceptionOptions perception;  // perception: (src/config/perception_config.cpp)
 };
 
 // Throws ConfigError naming file, line and key for any invalid or unknown key.

@@ -1,0 +1,98 @@
+// `sightline bench frame --frames N [--noise METRES]`: N frames of the whole perception
+// pipeline (accumulated window in, proposals out) on a fixed, seeded 10-scan window of the
+// synthetic tunnel with ten boxes. Every frame does the same work (only the first one finds
+// new proposals), so callgrind's count for N2 frames minus N1 frames, over N2 - N1, is the cost
+// of a frame.
+#include <fmt/core.h>
+
+#include <algorithm>
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#include "commands.hpp"
+#include "sightline/perception/frame_pipeline.hpp"
+#include "sightline/perception/synthetic_tunnel.hpp"
+
+namespace sightline::tools {
+namespace {
+
+using namespace sightline::perception;
+
+struct BenchFrameArgs {
+  int frames = 100;
+  double noise_m = 0.01;
+  std::uint32_t seed = 7;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v.empty() ? 0.0 : v[v.size() / 2];
+}
+
+void run_bench_frame(const BenchFrameArgs& args) {
+  SyntheticTunnelOptions tunnel;
+  tunnel.noise_m = args.noise_m;
+  tunnel.seed = args.seed;
+  const SyntheticCapture capture = generate_synthetic_tunnel(tunnel);
+  const PerceptionOptions options;  // the defaults of config/sightline.yaml
+  PoseBuffer poses(options.poses);
+  for (const TimedPose& p : capture.poses) poses.push(p);
+  const auto pipeline = std::make_unique<FramePipeline>(options);
+  for (const Scan& scan : capture.scans) {
+    if (pipeline->add_scan(scan, poses) != Admission::kAdmitted) {
+      throw std::runtime_error("bench frame: a synthetic scan was not admitted");
+    }
+  }
+
+  std::vector<std::vector<double>> stage_ms(kStageCount);
+  std::vector<double> total_ms;
+  for (auto& v : stage_ms) v.reserve(static_cast<std::size_t>(args.frames));
+  total_ms.reserve(static_cast<std::size_t>(args.frames));
+  std::size_t proposals = 0;
+  std::size_t clusters = 0;
+  for (int f = 0; f < args.frames; ++f) {
+    double total = 0.0;
+    const FrameResult& frame = pipeline->process_frame([&](Stage stage, auto&& fn) {
+      const auto start = std::chrono::steady_clock::now();
+      fn();
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+              .count();
+      stage_ms[static_cast<int>(stage)].push_back(ms);
+      total += ms;
+    });
+    total_ms.push_back(total);
+    proposals += frame.proposals.size();
+    clusters += frame.clusters.size();
+  }
+  fmt::print("window:       {} scans, {} points, image {}x{}, noise {:.3f} m, seed {}\n",
+             pipeline->window().scans(), pipeline->cloud().size, options.projection.rows,
+             options.projection.cols, args.noise_m, args.seed);
+  fmt::print("memory:       {:.1f} MiB preallocated\n", pipeline->memory_bytes() / 1048576.0);
+  fmt::print("frames:       {} ({} clusters per frame, {} proposals in all)\n", args.frames,
+             args.frames > 0 ? clusters / static_cast<std::size_t>(args.frames) : 0, proposals);
+  fmt::print("median per stage [ms]:\n");
+  for (int s = 0; s < kStageCount; ++s) {
+    fmt::print("  {:<12}{:8.3f}\n", to_string(static_cast<Stage>(s)), median(stage_ms[s]));
+  }
+  fmt::print("  {:<12}{:8.3f}\n", "total", median(total_ms));
+}
+
+}  // namespace
+
+void add_bench_frame_subcommand(CLI::App& bench) {
+  // Idempotent: both main.cpp and the bench command may register it.
+  if (!bench.get_subcommands([](CLI::App* s) { return s->get_name() == "frame"; }).empty()) return;
+  auto args = std::make_shared<BenchFrameArgs>();
+  CLI::App* frame = bench.add_subcommand(
+      "frame", "N perception frames on a fixed seeded synthetic tunnel window");
+  frame->add_option("--frames", args->frames, "Frames to run")->check(CLI::PositiveNumber);
+  frame->add_option("--noise", args->noise_m, "Range noise sigma of the synthetic scans [m]")
+      ->check(CLI::Range(0.0, 1.0));
+  frame->add_option("--seed", args->seed, "Seed of the synthetic tunnel");
+  frame->callback([args] { run_bench_frame(*args); });
+}
+
+}  // namespace sightline::tools

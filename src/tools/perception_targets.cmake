@@ -1,0 +1,7 @@
+# Perception commands: `sightline replay` and `sightline bench frame` (the latter registered by
+# the bench command through add_bench_frame_subcommand). Included from src/tools/CMakeLists.txt.
+find_package(nlohmann_json 3 REQUIRED)
+find_package(PNG REQUIRED)
+target_sources(sightline PRIVATE replay_command.cpp image_writer.cpp bench_frame_command.cpp)
+target_link_libraries(sightline PRIVATE sightline::sightline_perception nlohmann_json::nlohmann_json
+                                        PNG::PNG)
