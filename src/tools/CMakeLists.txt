@@ -27,3 +27,4 @@ sightline_library(sightline_ptz_sim
 target_sources(sightline PRIVATE ptz_sim_command.cpp)
 target_link_libraries(sightline PRIVATE sightline::sightline_ptz_sim sightline::sightline_head_config)
 include(eval_targets.cmake)
+include(perception_targets.cmake)

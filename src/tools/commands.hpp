@@ -10,5 +10,8 @@ void add_decode_command(CLI::App& app);
 void add_bench_command(CLI::App& app);
 void add_simulate_command(CLI::App& app);
 void add_ptz_sim_command(CLI::App& app);
+void add_replay_command(CLI::App& app);
+// `bench frame`, registered on the bench command by add_bench_command.
+void add_bench_frame_subcommand(CLI::App& bench);
 
 }  // namespace sightline::tools
