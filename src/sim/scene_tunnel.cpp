@@ -127,7 +127,9 @@ void generate_tunnel_scene(Scene& scene, const SceneOptions& options, bool cave)
   const int clutter = cave ? 0 : rng.uniform_int(1, 2);
   for (int i = 0; i < clutter; ++i) classes.push_back(i == 0 ? "crate" : "barrel");
   const int slots = static_cast<int>(classes.size());
-  const double first = 4.0, last = length - 5.0;
+  // Objects up to where the walk ends (it starts at s = 1.5 and covers the path length), so
+  // that every one is approached.
+  const double first = 4.0, last = std::min(length - 5.0, options.path_length_m + 0.5);
   for (int i = 0; i < slots; ++i) {
     const double s = first + (last - first) * (i + rng.uniform(0.2, 0.8)) / slots;
     const TubeStation& st = station_at(main, s);

@@ -15,3 +15,8 @@ if(NOT SIGHTLINE_CORE_ONLY)
     SOURCES pcap_writer_test.cpp
     LIBS sightline::sightline_pcap)
 endif()
+if(NOT SIGHTLINE_CORE_ONLY)
+  sightline_test(sim_eval_test
+    SOURCES eval_test.cpp
+    LIBS sightline::sightline_eval)
+endif()

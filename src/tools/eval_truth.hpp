@@ -1,0 +1,57 @@
+#pragma once
+// The ground truth of a mission (truth.json, the format `sightline simulate` writes and external
+// missions share): objects with oriented boxes, the true LiDAR path, and optionally the
+// per-revolution visibility of each object. Only the fixed keys are required; others are ignored.
+
+#include <Eigen/Geometry>
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sightline::eval {
+
+class EvalInputError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct TruthObject {
+  std::string id, cls, category;  // category: artifact | clutter | rock
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d obb_center = Eigen::Vector3d::Zero();
+  Eigen::Vector3d obb_size = Eigen::Vector3d::Zero();
+  double yaw_rad = 0.0;
+
+  bool is_true_object() const { return category == "artifact" || category == "clutter"; }
+  // Distance from p to the oriented box (0 inside).
+  double distance_to_box(const Eigen::Vector3d& p) const;
+};
+
+struct TruthPose {
+  double t = 0.0;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+};
+
+struct Truth {
+  std::string scene;
+  std::uint64_t seed = 0;
+  double duration_s = 0.0;
+  std::vector<TruthObject> objects;
+  std::vector<TruthPose> path;  // time-ordered
+  // Revolution mid-times at which each object (by id) had LiDAR returns, if the file says.
+  std::optional<std::map<std::string, std::vector<double>>> visible_at;
+
+  // True LiDAR pose at t (linear position, slerp rotation); clamped to the path's ends.
+  TruthPose pose_at(double t) const;
+  // Whether object `id` had returns within `window_s` of t; nullopt if the truth does not say.
+  std::optional<bool> visible(const std::string& id, double t, double window_s) const;
+};
+
+// Parses truth JSON text; errors name `source` and the missing or malformed key.
+Truth parse_truth(const std::string& text, const std::string& source);
+Truth read_truth(const std::string& path);
+
+}  // namespace sightline::eval
