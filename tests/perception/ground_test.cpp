@@ -110,7 +110,7 @@ TEST(GroundRemoval, AccumulatedNoisyTunnelMeetsTheTargets) {
     }
     if (on_box) continue;
     const bool ground = pipeline.labels()[p] == label::kGround;
-    if (w.z() < 0.04) {
+    if (w.z() < 0.04 && std::abs(w.y()) < tunnel.half_width_m - 0.03) {  // not the wall foot
       ++floor;
       floor_ground += ground;
     } else if (std::abs(std::abs(w.y()) - tunnel.half_width_m) < 0.04 && w.z() > 0.1) {

@@ -45,6 +45,7 @@ class GroundRemover {
   std::vector<float> smoothed_;
   std::vector<float> height_;          // along `up` [m]
   std::vector<std::int32_t> partner_;  // the pixel the inclination was measured against
+  std::vector<int> hint_;              // per column: row offset of the last partner below
   PixelQueue queue_;
   float coefficients_[9] = {};
   int half_window_ = 0;

@@ -40,6 +40,9 @@ class MaskedGaussianSmoother {
   std::vector<float> range_sum_;
   std::vector<float> intensity_sum_;
   std::vector<float> weight_sum_;
+  std::vector<float> row_r_;  // one row of scratch per channel
+  std::vector<float> row_i_;
+  std::vector<float> row_m_;
 };
 
 // Normal per pixel: mean of the unit cross products of the available pairs of neighbouring

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "sightline/perception/cloud.hpp"
 #include "sightline/perception/range_image.hpp"
@@ -21,7 +22,7 @@ class Projector {
  public:
   explicit Projector(const ProjectionOptions& options);
 
-  ProjectionCounters project(std::span<const CloudPoint> cloud, RangeImage& image) const;
+  ProjectionCounters project(std::span<const CloudPoint> cloud, RangeImage& image);
 
   // Pixel centre angles, for tests and the labeler's step angles.
   double row_step_rad() const { return row_step_rad_; }
@@ -33,9 +34,12 @@ class Projector {
   ProjectionOptions options_;
   double row_step_rad_ = 0.0;
   double col_step_rad_ = 0.0;
-  float rows_per_rad_ = 0.0F;
   float cols_per_rad_ = 0.0F;
-  float elevation_min_rad_ = 0.0F;
+  float sin_min_ = 0.0F;
+  float bins_per_sin_ = 0.0F;
+  std::vector<int> row_of_bin_;      // lowest row a sin(elevation) bin can hold
+  std::vector<float> row_top_sin_;   // sin of each row's upper edge
+  std::vector<std::uint64_t> keys_;  // per pixel: (range bits << 32 | point index), min wins
 };
 
 }  // namespace sightline::perception

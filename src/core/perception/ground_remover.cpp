@@ -32,6 +32,7 @@ GroundRemover::GroundRemover(const ProjectionOptions& projection, const GroundOp
       smoothed_(raw_.size()),
       height_(raw_.size()),
       partner_(raw_.size()),
+      hint_(static_cast<std::size_t>(projection.cols), 1),
       queue_(raw_.size()) {
   savitzky_golay(options.savitzky_golay_window, coefficients_, half_window_);
 }
@@ -41,6 +42,7 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
   const int cols = image.cols;
   const float min_base2 = static_cast<float>(options_.min_baseline_m * options_.min_baseline_m);
   const int max_rows = std::max(1, options_.max_baseline_rows);
+  std::fill(hint_.begin(), hint_.end(), 1);
   for (int row = 0; row < rows; ++row) {
     for (int col = 0; col < cols; ++col) {
       const int p = row * cols + col;
@@ -50,8 +52,23 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
       const Eigen::Vector3f& x = image.xyz[p];
       height_[p] = x.dot(up);
       // The nearest pixel below at least the baseline away; else the farthest one found; for
-      // the lowest rows (nothing below) the same search upwards.
+      // the lowest rows (nothing below) the same search upwards. The row offset found for the
+      // previous row of this column is the first guess (it changes slowly up a column), so a
+      // pixel costs two or three distance tests instead of up to max_baseline_rows.
       int partner = -1;
+      const int guess = hint_[col];
+      const int g = row - guess;
+      if (g >= 0 && image.valid(g * cols + col)) {
+        const auto far_enough = [&](int k) {
+          const int q = (row - k) * cols + col;
+          return image.valid(q) && (image.xyz[q] - x).squaredNorm() >= min_base2;
+        };
+        int k = guess;
+        if (far_enough(k)) {
+          while (k > 1 && far_enough(k - 1)) --k;
+          partner = (row - k) * cols + col;
+        }
+      }
       for (int dir = -1; dir <= 1 && partner < 0; dir += 2) {
         int fallback = -1;
         for (int k = 1; k <= max_rows; ++k) {
@@ -64,6 +81,7 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
         }
         partner = fallback;
       }
+      if (partner >= 0 && partner < p) hint_[col] = row - partner / cols;
       if (partner < 0) continue;
       partner_[p] = partner;
       const Eigen::Vector3f d = x - image.xyz[partner];
@@ -76,19 +94,26 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
 
 void GroundRemover::smooth_columns(int rows, int cols) {
   const int h = half_window_;
+  const float spread = static_cast<float>(2.0 * options_.max_angle_step_deg * kDegToRad);
   for (int row = 0; row < rows; ++row) {
     for (int col = 0; col < cols; ++col) {
       const int p = row * cols + col;
       float value = raw_[p];
       if (!std::isnan(value) && row >= h && row + h < rows) {
+        // Only over a window of one surface: across the floor-wall corner the wall's 90 deg
+        // would leak into the floor pixels next to it (and the floor into the wall's foot).
         float sum = 0.0F;
+        float lo = value;
+        float hi = value;
         bool complete = true;
         for (int k = -h; k <= h && complete; ++k) {
           const float v = raw_[p + k * cols];
           complete = !std::isnan(v);
           sum += coefficients_[k + h] * v;
+          lo = std::min(lo, v);
+          hi = std::max(hi, v);
         }
-        if (complete) value = std::max(0.0F, sum);
+        if (complete && hi - lo <= spread) value = std::max(0.0F, sum);
       }
       smoothed_[p] = value;
     }

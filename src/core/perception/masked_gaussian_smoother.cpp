@@ -10,7 +10,10 @@ MaskedGaussianSmoother::MaskedGaussianSmoother(const ProjectionOptions& projecti
     : radius_(options.enabled ? std::clamp(options.kernel_size / 2, 0, 4) : 0),
       range_sum_(static_cast<std::size_t>(projection.rows) * projection.cols),
       intensity_sum_(range_sum_.size()),
-      weight_sum_(range_sum_.size()) {
+      weight_sum_(range_sum_.size()),
+      row_r_(static_cast<std::size_t>(projection.cols)),
+      row_i_(row_r_.size()),
+      row_m_(row_r_.size()) {
   const double sigma = std::max(options.sigma_px, 1e-3);
   for (int k = 0; k <= radius_; ++k) {
     weights_[k] = static_cast<float>(std::exp(-0.5 * k * k / (sigma * sigma)));
@@ -21,50 +24,74 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
   if (radius_ == 0) return;
   const int rows = image.rows;
   const int cols = image.cols;
-  // Horizontal pass, columns wrapping: sums of w*v and of w over valid pixels.
+  const int r = radius_;
+  // Masked inputs: range is already 0 where empty; intensity and the mask are made so.
+  float* mask = weight_sum_.data();  // reused: the mask first, then the horizontal pass output
+  for (std::size_t p = 0; p < image.pixels(); ++p) {
+    const bool valid = image.range[p] > 0.0F;
+    mask[p] = valid ? 1.0F : 0.0F;
+    if (!valid) image.intensity[p] = 0.0F;
+  }
+  // Horizontal pass (columns wrap) into row scratch, then back into the sum buffers. Plain
+  // weighted sums over contiguous memory: the compiler vectorises the interior.
+  float* rs = range_sum_.data();
+  float* is = intensity_sum_.data();
   for (int row = 0; row < rows; ++row) {
-    const int base = row * cols;
+    const std::size_t base = static_cast<std::size_t>(row) * cols;
+    const float* in_r = image.range.data() + base;
+    const float* in_i = image.intensity.data() + base;
+    const float* in_m = mask + base;
+    float* out_r = row_r_.data();
+    float* out_i = row_i_.data();
+    float* out_m = row_m_.data();
     for (int col = 0; col < cols; ++col) {
-      float rs = 0.0F;
-      float is = 0.0F;
-      float ws = 0.0F;
-      for (int k = -radius_; k <= radius_; ++k) {
-        int c = col + k;
-        c = c < 0 ? c + cols : (c >= cols ? c - cols : c);
-        const float r = image.range[base + c];
-        if (r > 0.0F) {
-          const float w = weights_[k < 0 ? -k : k];
-          rs += w * r;
-          is += w * image.intensity[base + c];
-          ws += w;
-        }
-      }
-      range_sum_[base + col] = rs;
-      intensity_sum_[base + col] = is;
-      weight_sum_[base + col] = ws;
+      out_r[col] = weights_[0] * in_r[col];
+      out_i[col] = weights_[0] * in_i[col];
+      out_m[col] = weights_[0] * in_m[col];
     }
+    for (int k = 1; k <= r; ++k) {
+      const float w = weights_[k];
+      for (int col = 0; col < cols; ++col) {
+        int a = col - k;
+        int b = col + k;
+        a = a < 0 ? a + cols : a;
+        b = b >= cols ? b - cols : b;
+        out_r[col] += w * (in_r[a] + in_r[b]);
+        out_i[col] += w * (in_i[a] + in_i[b]);
+        out_m[col] += w * (in_m[a] + in_m[b]);
+      }
+    }
+    std::copy(out_r, out_r + cols, rs + base);
+    std::copy(out_i, out_i + cols, is + base);
+    std::copy(out_m, out_m + cols, mask + base);  // the mask row is no longer needed
   }
   // Vertical pass (no wrap), written only where a measurement exists.
+  float* acc_r = row_r_.data();
+  float* acc_i = row_i_.data();
+  float* acc_m = row_m_.data();
   for (int row = 0; row < rows; ++row) {
-    const int lo = std::max(0, row - radius_);
-    const int hi = std::min(rows - 1, row + radius_);
+    std::fill(acc_r, acc_r + cols, 0.0F);
+    std::fill(acc_i, acc_i + cols, 0.0F);
+    std::fill(acc_m, acc_m + cols, 0.0F);
+    for (int k = -r; k <= r; ++k) {
+      const int q = row + k;
+      if (q < 0 || q >= rows) continue;
+      const float w = weights_[k < 0 ? -k : k];
+      const std::size_t base = static_cast<std::size_t>(q) * cols;
+      for (int col = 0; col < cols; ++col) {
+        acc_r[col] += w * rs[base + col];
+        acc_i[col] += w * is[base + col];
+        acc_m[col] += w * mask[base + col];
+      }
+    }
+    const std::size_t base = static_cast<std::size_t>(row) * cols;
     for (int col = 0; col < cols; ++col) {
-      const int p = row * cols + col;
+      const std::size_t p = base + col;
       const float old_range = image.range[p];
       if (old_range <= 0.0F) continue;
-      float rs = 0.0F;
-      float is = 0.0F;
-      float ws = 0.0F;
-      for (int r = lo; r <= hi; ++r) {
-        const float w = weights_[r > row ? r - row : row - r];
-        const int q = r * cols + col;
-        rs += w * range_sum_[q];
-        is += w * intensity_sum_[q];
-        ws += w * weight_sum_[q];
-      }
-      const float range = rs / ws;  // ws > 0: the pixel itself is valid
+      const float range = acc_r[col] / acc_m[col];  // > 0: the pixel itself is valid
       image.range[p] = range;
-      image.intensity[p] = is / ws;
+      image.intensity[p] = acc_i[col] / acc_m[col];
       image.xyz[p] *= range / old_range;
     }
   }

@@ -33,16 +33,14 @@ void NormalEstimator::estimate(const RangeImage& image,
         ok[k] = q >= 0 && image.range[q] > 0.0F && std::fabs(image.range[q] - r) <= max_jump * r;
         if (ok[k]) d[k] = image.xyz[q] - centre;
       }
+      // Area-weighted mean of the pair normals: the raw cross products (each turned toward the
+      // sensor) are summed and normalised once, so one square root per pixel instead of four.
       Eigen::Vector3f sum = Eigen::Vector3f::Zero();
       for (int k = 0; k < 4; ++k) {
         const int k2 = (k + 1) & 3;
         if (!ok[k] || !ok[k2]) continue;
-        Eigen::Vector3f n = d[k].cross(d[k2]);
-        const float len = n.norm();
-        if (len <= 0.0F) continue;
-        n /= len;
-        if (n.dot(centre) > 0.0F) n = -n;  // face the sensor
-        sum += n;
+        const Eigen::Vector3f n = d[k].cross(d[k2]);
+        sum += n.dot(centre) > 0.0F ? -n : n;
       }
       const float len = sum.norm();
       if (len > 0.0F) normals[p] = sum / len;
