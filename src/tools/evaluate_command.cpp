@@ -5,6 +5,9 @@
 #include <fmt/core.h>
 
 #include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "eval_report.hpp"
@@ -66,9 +69,51 @@ void run_evaluate(const EvaluateArgs& args) {
   fmt::print("wrote {}/report.md, metrics.json, map.png, ranges.png, ablation.png\n", out);
 }
 
+// One row per metrics.json: the table `./run eval` prints.
+void run_summary(const std::vector<std::string>& files) {
+  fmt::print("{:<6} {:>5} {:>9} {:>9} {:>8} {:>7} {:>8} {:>7} {:>9} {:>9} {:>9} {:>8}\n", "scene",
+             "seed", "proposals", "precision", "recall", "per_obj", "range_x", "rocks", "fp_depth",
+             "fp_d+i", "fp_full", "targets");
+  for (const std::string& file : files) {
+    std::ifstream in(file);
+    if (!in) throw eval::EvalInputError("cannot read " + file);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    auto num = [&](const nlohmann::json& v, double scale, const char* format) {
+      return v.is_number() ? fmt::format(fmt::runtime(format), scale * v.get<double>())
+                           : std::string("-");
+    };
+    std::map<std::string, std::string> fp;
+    for (const auto& a : j["ablation"])
+      fp[a["mode"]] = fmt::format("{:.1f}", a["fp_per_100_frames"].get<double>());
+    int reached = 0, total = 0;
+    for (const auto& t : j["targets"]) {
+      if (t["reached"].is_boolean()) {
+        ++total;
+        reached += t["reached"].get<bool>() ? 1 : 0;
+      }
+    }
+    auto get = [&](const char* mode) { return fp.count(mode) ? fp[mode] : std::string("-"); };
+    fmt::print("{:<6} {:>5} {:>9} {:>9} {:>8} {:>7} {:>8} {:>7} {:>9} {:>9} {:>9} {:>8}\n",
+               j["scene"].get<std::string>(), j["seed"].dump(), j["proposals"].dump(),
+               num(j["precision"], 100.0, "{:.1f}%"), num(j["artifact_recall"], 100.0, "{:.1f}%"),
+               num(j["proposals_per_object"], 1.0, "{:.2f}"),
+               num(j["median_range_ratio"], 1.0, "{:.2f}"),
+               num(j["rock_proposed_fraction"], 100.0, "{:.1f}%"), get("depth"),
+               get("depth+intensity"), get("full"), fmt::format("{}/{}", reached, total));
+  }
+}
+
 }  // namespace
 
 void add_evaluate_command(CLI::App& app) {
+  auto files = std::make_shared<std::vector<std::string>>();
+  CLI::App* summary =
+      app.add_subcommand("eval-summary", "One table row per evaluation metrics.json");
+  summary->add_option("metrics", *files, "metrics.json files")
+      ->required()
+      ->check(CLI::ExistingFile);
+  summary->callback([files] { run_summary(*files); });
+
   auto args = std::make_shared<EvaluateArgs>();
   CLI::App* cmd = app.add_subcommand("evaluate", "Score a replay against a mission's truth.json");
   cmd->add_option("--truth", args->truth, "truth.json of the mission")
