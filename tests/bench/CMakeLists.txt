@@ -13,3 +13,4 @@ endfunction()
 
 sightline_benchmark(decode_bench SOURCES decode_bench.cpp LIBS sightline::sightline_velodyne)
 sightline_benchmark(sim_bench SOURCES sim_bench.cpp LIBS sightline::sightline_sim)
+sightline_benchmark(perception_bench SOURCES perception_bench.cpp LIBS sightline::sightline_perception)
