@@ -28,3 +28,7 @@ target_sources(sightline PRIVATE ptz_sim_command.cpp)
 target_link_libraries(sightline PRIVATE sightline::sightline_ptz_sim sightline::sightline_head_config)
 include(eval_targets.cmake)
 include(perception_targets.cmake)
+
+# `sightline top`: live view of sightlined's StatsD metrics.
+target_sources(sightline PRIVATE top_command.cpp)
+target_link_libraries(sightline PRIVATE sightline::sightline_daemon_runtime)

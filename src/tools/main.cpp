@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   sightline::tools::add_simulate_command(app);
   sightline::tools::add_evaluate_command(app);
   sightline::tools::add_ptz_sim_command(app);
+  sightline::tools::add_top_command(app);
   sightline::tools::add_replay_command(app);
   try {
     app.parse(argc, argv);

@@ -25,3 +25,7 @@ add_dependencies(sightlined_replay_test sightlined)
 sightline_test(realtime_loop_allocation_test
   SOURCES realtime_loop_allocation_test.cpp
   LIBS sightline::sightline_daemon_app)
+
+sightline_test(top_command_test
+  SOURCES top_command_test.cpp)
+add_dependencies(top_command_test sightline)
