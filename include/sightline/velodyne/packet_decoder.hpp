@@ -21,7 +21,7 @@ enum class PacketError : std::uint8_t {
   kBadBlockFlag,       // a block does not start with FF EE
   kUnknownReturnMode,  // factory byte 1 is not 0x37, 0x38 or 0x39
   kAzimuthOutOfRange,  // a block azimuth >= 36000
-  kAzimuthJump,        // consecutive blocks more than 10 deg apart: corrupt
+  kAzimuthJump,        // consecutive blocks more than 2 deg apart: corrupt
 };
 const char* packet_error_name(PacketError error);
 
@@ -86,7 +86,6 @@ class PacketDecoder {
     float vertical_offset_m = 0.0F;
     std::uint8_t ring = 0;
     std::uint8_t sequence_in_block = 0;
-    bool starts_sequence = false;
     float block_fraction = 0.0F;  // time into the block / block duration
     double offset_in_block_s = 0.0;
   };
@@ -104,13 +103,23 @@ class PacketDecoder {
     LidarPoint* points;
     int count;
     std::uint32_t* masks;
-    const CosSin* trig;
     std::uint16_t min_distance;
     std::uint16_t max_distance;
     float resolution;
   };
-  void emit_point(const std::uint8_t* channel, const ChannelGeometry& g, float azimuth_cdeg,
-                  double time_s, int firing, ReturnType type, PointSink& sink) const;
+  // Direction, azimuth step and time of one block's first firing.
+  struct BlockFrame {
+    float cos_azimuth = 1.0F;
+    float sin_azimuth = 0.0F;
+    float azimuth_deg = 0.0F;
+    float step_deg = 0.0F;
+    float step_rad = 0.0F;
+    double time_s = 0.0;
+    int first_firing = 0;
+  };
+  BlockFrame block_frame(int azimuth_cdeg, int step_cdeg, double time_s, int first_firing) const;
+  std::uint32_t emit_point(const std::uint8_t* channel, const ChannelGeometry& g,
+                           const BlockFrame& frame, ReturnType type, PointSink& sink) const;
   void finish_packet(const PointSink& sink, DecodedPacket& out) const;
 
   SensorCalibration calibration_;

@@ -12,9 +12,9 @@ namespace {
 using namespace velodyne_layout;
 
 constexpr double kRadPerCdeg = std::numbers::pi / 18000.0;
-// More than 10 deg between consecutive blocks is no rotation speed a Velodyne has (1200 RPM
-// moves 0.9 deg a block): the azimuth field is corrupt.
-constexpr int kMaxBlockStepCdeg = 1000;
+// More than 2 deg between consecutive blocks is no rotation speed a Velodyne has (a VLP-16 at
+// 1200 RPM moves 0.8 deg a block, an HDL-32E 0.33 deg): the azimuth field is corrupt.
+constexpr int kMaxBlockStepCdeg = 200;
 
 // Channels are emitted in order and each sequence's channels are contiguous, so a firing's
 // points end where the next firing's begin.
@@ -121,7 +121,6 @@ PacketDecoder::PacketDecoder(const SensorCalibration& calibration, RangeGate gat
     g.vertical_offset_m = static_cast<float>(calibration_.lasers[laser].vertical_offset_m);
     g.ring = ring_of_laser[laser];
     g.sequence_in_block = static_cast<std::uint8_t>(sequence);
-    g.starts_sequence = laser == 0;
     const double offset_us =
         sequence * timing_.sequence_period_us + laser * timing_.laser_spacing_us;
     g.offset_in_block_s = offset_us * 1e-6;
@@ -154,37 +153,54 @@ void PacketDecoder::decode_checked(std::span<const std::uint8_t> bytes, const Pa
 // Inlined into the channel loops: most channels indoors have no return, and a call per channel
 // would cost more than the test that skips it. The point is built in a local and stored whole,
 // so that its byte fields do not make the compiler reload the tables (a char store may alias).
-[[gnu::always_inline]] inline void PacketDecoder::emit_point(const std::uint8_t* channel,
-                                                             const ChannelGeometry& g,
-                                                             float azimuth_cdeg, double time_s,
-                                                             int firing, ReturnType type,
-                                                             PointSink& sink) const {
+// Returns the ring bit of the point, 0 if there was none.
+[[gnu::always_inline]] inline std::uint32_t PacketDecoder::emit_point(const std::uint8_t* channel,
+                                                                      const ChannelGeometry& g,
+                                                                      const BlockFrame& frame,
+                                                                      ReturnType type,
+                                                                      PointSink& sink) const {
   const std::uint16_t distance = load_u16le(channel);
-  // Gate on raw counts; min_distance_ >= 1, so a zero distance (no return) never passes.
-  if (distance < sink.min_distance || distance > sink.max_distance) return;
+  // Gate on raw counts; min_distance >= 1, so a zero distance (no return) never passes.
+  if (distance < sink.min_distance || distance > sink.max_distance) return 0;
   const float range = static_cast<float>(distance) * sink.resolution;
-  if (azimuth_cdeg >= kAzimuthUnitsPerTurn) azimuth_cdeg -= kAzimuthUnitsPerTurn;
-  // Table lookup plus a first-order correction keeps full precision between 0.01 deg steps.
-  const int index = static_cast<int>(azimuth_cdeg);
-  const float delta = (azimuth_cdeg - static_cast<float>(index)) * static_cast<float>(kRadPerCdeg);
-  const float cos_i = sink.trig[index].cos;
-  const float sin_i = sink.trig[index].sin;
-  const float cos_a = cos_i - sin_i * delta;
-  const float sin_a = sin_i + cos_i * delta;
+  // Rotate the block's direction by the laser's share of the step to the next block. The angle
+  // is under 2 deg (read_packet_header rejects larger steps), so cos d = 1 - d^2/2 and
+  // sin d = d - d^3/6 are exact to 1e-7 rad.
+  const float d = frame.step_rad * g.block_fraction;
+  const float d2 = d * d;
+  const float cos_d = 1.0F - 0.5F * d2;
+  const float sin_d = d - d * d2 * (1.0F / 6.0F);
+  const float cos_a = frame.cos_azimuth * cos_d - frame.sin_azimuth * sin_d;
+  const float sin_a = frame.sin_azimuth * cos_d + frame.cos_azimuth * sin_d;
+  float azimuth_deg = frame.azimuth_deg + frame.step_deg * g.block_fraction;
+  if (azimuth_deg >= 360.0F) azimuth_deg -= 360.0F;
   const float horizontal = range * g.cos_elevation;
   LidarPoint p;
-  p.time_s = time_s;
+  p.time_s = frame.time_s + g.offset_in_block_s;
   p.x = horizontal * cos_a;
   p.y = -horizontal * sin_a;
   p.z = range * g.sin_elevation + g.vertical_offset_m;
   p.range_m = range;
-  p.azimuth_deg = azimuth_cdeg * 0.01F;
+  p.azimuth_deg = azimuth_deg;
   p.intensity = channel[2];
   p.ring = g.ring;
   p.return_type = type;
-  p.firing = static_cast<std::uint8_t>(firing);
+  p.firing = static_cast<std::uint8_t>(frame.first_firing + g.sequence_in_block);
   sink.points[sink.count++] = p;
-  sink.masks[firing] |= 1U << g.ring;
+  return 1U << g.ring;
+}
+
+PacketDecoder::BlockFrame PacketDecoder::block_frame(int azimuth_cdeg, int step_cdeg, double time_s,
+                                                     int first_firing) const {
+  BlockFrame f;
+  f.cos_azimuth = trig_[azimuth_cdeg].cos;
+  f.sin_azimuth = trig_[azimuth_cdeg].sin;
+  f.azimuth_deg = static_cast<float>(azimuth_cdeg) * 0.01F;
+  f.step_deg = static_cast<float>(step_cdeg) * 0.01F;
+  f.step_rad = static_cast<float>(step_cdeg * kRadPerCdeg);
+  f.time_s = time_s;
+  f.first_firing = first_firing;
+  return f;
 }
 
 void PacketDecoder::start_firings(int azimuth_cdeg, int step_cdeg, double block_time_s,
@@ -203,37 +219,38 @@ void PacketDecoder::decode_single(const std::uint8_t* bytes, DecodedPacket& out)
   const ReturnType type =
       out.header.return_mode == ReturnMode::kLast ? ReturnType::kLast : ReturnType::kStrongest;
   const int sequences = timing_.sequences_per_block;
+  const int lasers = timing_.lasers_per_sequence;
   std::array<std::uint32_t, kMaxFiringsPerPacket> masks{};
-  PointSink sink{out.points.data(),   0, masks.data(), trig_.data(), min_distance_, max_distance_,
+  PointSink sink{out.points.data(),   0, masks.data(), min_distance_, max_distance_,
                  distance_resolution_};
-  const ChannelGeometry* geometry = channels_.data();
   int step = 0;
   for (int b = 0; b < kBlocksPerPacket; ++b) {
     const std::uint16_t azimuth = block_azimuth(bytes, b);
     // The last block has no successor: it keeps the previous block's step.
     if (b + 1 < kBlocksPerPacket) step = wrap_cdeg(block_azimuth(bytes, b + 1) - azimuth);
     const std::uint8_t* channels = bytes + b * kBlockSize + kBlockChannelsOffset;
-    const double block_time = out.time_s + b * block_duration_s_;
-    start_firings(azimuth, step, block_time, out);
-    const auto az = static_cast<float>(azimuth);
-    const auto step_f = static_cast<float>(step);
-    for (int c = 0; c < kChannelsPerBlock; ++c) {
-      const ChannelGeometry& g = geometry[c];
-      const int firing = b * sequences + g.sequence_in_block;
-      if (g.starts_sequence)
-        out.firings[firing].first_point = static_cast<std::uint16_t>(sink.count);
-      emit_point(channels + c * kChannelSize, g, az + step_f * g.block_fraction,
-                 block_time + g.offset_in_block_s, firing, type, sink);
+    const BlockFrame frame =
+        block_frame(azimuth, step, out.time_s + b * block_duration_s_, out.firing_count);
+    start_firings(azimuth, step, frame.time_s, out);
+    for (int s = 0; s < sequences; ++s) {
+      const int first = s * lasers;
+      out.firings[frame.first_firing + s].first_point = static_cast<std::uint16_t>(sink.count);
+      std::uint32_t mask = 0;
+      for (int c = first; c < first + lasers; ++c) {
+        mask |= emit_point(channels + c * kChannelSize, channels_[c], frame, type, sink);
+      }
+      masks[frame.first_firing + s] = mask;
     }
   }
   finish_packet(sink, out);
 }
 
 void PacketDecoder::decode_dual(const std::uint8_t* bytes, DecodedPacket& out) const {
+  const int sequences = timing_.sequences_per_block;
+  const int lasers = timing_.lasers_per_sequence;
   std::array<std::uint32_t, kMaxFiringsPerPacket> masks{};
-  PointSink sink{out.points.data(),   0, masks.data(), trig_.data(), min_distance_, max_distance_,
+  PointSink sink{out.points.data(),   0, masks.data(), min_distance_, max_distance_,
                  distance_resolution_};
-  const ChannelGeometry* geometry = channels_.data();
   int step = 0;
   for (int b = 0; b < kBlocksPerPacket; b += 2) {
     // The even block holds the last return, the odd one the strongest (or second strongest).
@@ -241,24 +258,25 @@ void PacketDecoder::decode_dual(const std::uint8_t* bytes, DecodedPacket& out) c
     if (b + 2 < kBlocksPerPacket) step = wrap_cdeg(block_azimuth(bytes, b + 2) - azimuth);
     const std::uint8_t* last = bytes + b * kBlockSize + kBlockChannelsOffset;
     const std::uint8_t* strongest = last + kBlockSize;
-    const double block_time = out.time_s + (b / 2) * block_duration_s_;
-    const int first_firing = out.firing_count;
-    start_firings(azimuth, step, block_time, out);
-    for (int c = 0; c < kChannelsPerBlock; ++c) {
-      const ChannelGeometry& g = geometry[c];
-      const int firing = first_firing + g.sequence_in_block;
-      if (g.starts_sequence)
-        out.firings[firing].first_point = static_cast<std::uint16_t>(sink.count);
-      const float az = static_cast<float>(azimuth) + static_cast<float>(step) * g.block_fraction;
-      const double time = block_time + g.offset_in_block_s;
-      const std::uint8_t* l = last + c * kChannelSize;
-      const std::uint8_t* s = strongest + c * kChannelSize;
-      if (load_u16le(l) == load_u16le(s)) {
-        emit_point(l, g, az, time, firing, ReturnType::kBoth, sink);
-      } else {
-        emit_point(l, g, az, time, firing, ReturnType::kLast, sink);
-        emit_point(s, g, az, time, firing, ReturnType::kStrongest, sink);
+    const BlockFrame frame =
+        block_frame(azimuth, step, out.time_s + (b / 2) * block_duration_s_, out.firing_count);
+    start_firings(azimuth, step, frame.time_s, out);
+    for (int s = 0; s < sequences; ++s) {
+      const int first = s * lasers;
+      out.firings[frame.first_firing + s].first_point = static_cast<std::uint16_t>(sink.count);
+      std::uint32_t mask = 0;
+      for (int c = first; c < first + lasers; ++c) {
+        const ChannelGeometry& g = channels_[c];
+        const std::uint8_t* l = last + c * kChannelSize;
+        const std::uint8_t* st = strongest + c * kChannelSize;
+        if (load_u16le(l) == load_u16le(st)) {
+          mask |= emit_point(l, g, frame, ReturnType::kBoth, sink);
+        } else {
+          mask |= emit_point(l, g, frame, ReturnType::kLast, sink);
+          mask |= emit_point(st, g, frame, ReturnType::kStrongest, sink);
+        }
       }
+      masks[frame.first_firing + s] = mask;
     }
   }
   finish_packet(sink, out);

@@ -14,7 +14,8 @@ ScanAssembler::ScanAssembler(const ScanAssemblerOptions& options) : options_(opt
 bool ScanAssembler::crosses_cut(const FiringInfo& firing) {
   // Azimuth measured from the cut: it falls by about a full turn exactly when the sensor sweeps
   // past the cut. Small backward steps (jitter) are not a new revolution.
-  double relative = std::fmod(firing.azimuth_deg - options_.cut_azimuth_deg, 360.0);
+  // Both angles lie in [0, 360), so one conditional turn brings the difference there too.
+  double relative = firing.azimuth_deg - options_.cut_azimuth_deg;
   if (relative < 0.0) relative += 360.0;
   const bool crossed = have_previous_ && relative < previous_relative_deg_ - 180.0;
   previous_relative_deg_ = relative;
@@ -55,6 +56,7 @@ void ScanAssembler::append_firing(const DecodedPacket& packet, int firing,
   out.firing_in_packet = static_cast<std::uint8_t>(firing);
   out.return_mask = info.return_mask;
   const LidarPoint* first = packet.points.data() + info.first_point;
+  // Within the reserved capacity (checked above): insert never reallocates here.
   current_.points.insert(current_.points.end(), first, first + info.point_count);
   current_.end_time_s = info.time_s;
   if (info.point_count > 0) {
