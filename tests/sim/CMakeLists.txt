@@ -20,3 +20,9 @@ if(NOT SIGHTLINE_CORE_ONLY)
     SOURCES eval_test.cpp
     LIBS sightline::sightline_eval)
 endif()
+if(NOT SIGHTLINE_CORE_ONLY AND TARGET sightline)
+  sightline_test(sim_mission_e2e_test
+    SOURCES mission_e2e_test.cpp
+    LIBS sightline::sightline_eval)  # for nlohmann_json
+  add_dependencies(sim_mission_e2e_test sightline)
+endif()
