@@ -30,7 +30,7 @@ threads:
   metrics: {priority: 0, cpus: []}     # StatsD sender
   lock_memory: true         # mlockall(MCL_CURRENT|MCL_FUTURE) at start-up (needs CAP_IPC_LOCK)
   prefault_stack_kib: 512   # stack each RT thread touches before its loop [KiB]
-  cycle_us: 5000            # real-time loop period; work longer than this is an overrun [us]
+  cycle_us: 25000           # real-time loop period (a 2 Hz frame fits in one); longer is an overrun [us]
   packet_queue: 4096        # receiver -> loop slots (about 5 s of VLP-16 packets); oldest dropped
   pose_queue: 1024          # odometry -> loop slots; oldest dropped
   output_queue: 1024        # loop -> output thread records; oldest dropped

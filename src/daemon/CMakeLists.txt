@@ -32,9 +32,11 @@ sightline_library(sightline_daemon_app
     health_report.cpp
     daemon_app.cpp
     effective_config.cpp
+    perception_stage.cpp
   PUBLIC_DEPS
     sightline::sightline_daemon_runtime
     sightline::sightline_velodyne
+    sightline::sightline_perception
     sightline::sightline_config
     sightline::sightline_pcap
     sightline::sightline_udp

@@ -11,6 +11,7 @@
 #include "sightline/daemon/odometry_receiver.hpp"
 #include "sightline/daemon/output_writer.hpp"
 #include "sightline/daemon/packet_sources.hpp"
+#include "sightline/daemon/perception_stage.hpp"
 #include "sightline/daemon/realtime_loop.hpp"
 #include "sightline/daemon/replay_odometry.hpp"
 #include "sightline/daemon/rt_setup.hpp"
@@ -121,10 +122,12 @@ int run_daemon(const DaemonOptions& options) {
     statsd = std::make_unique<StatsdSender>(hp.host, hp.port);
   }
 
-  // The perception FramePipeline and the PTZ thread plug in through FrameStage and the output
-  // queue (docs/daemon.md); until they are wired the loop records scans only, and status and
-  // metrics say so.
-  FrameStage* stage = nullptr;
+  // Perception runs inside the loop through the FrameStage seam. The PTZ thread (planner +
+  // head driver) is not wired yet: the head is reported unavailable (docs/daemon.md).
+  auto perception_stage = std::make_unique<PerceptionStage>(cfg.perception);
+  FrameStage* stage = perception_stage.get();
+  spdlog::info("perception: {:.1f} MiB preallocated for the frame pipeline",
+               static_cast<double>(perception_stage->memory_bytes()) / (1024.0 * 1024.0));
   LoopOptions loop_options;
   loop_options.stream = cfg.sensor.stream;
   loop_options.data_port = cfg.sensor.data_port;
@@ -138,7 +141,6 @@ int run_daemon(const DaemonOptions& options) {
   spdlog::info("sightlined: {} input{}, outputs in {}, metrics {}", source->kind(),
                replay ? " " + options.replay_pcap : "", d.outputs.folder,
                statsd ? d.metrics.target : "off");
-  spdlog::warn("perception frame stage: not wired in this build (scans are recorded only)");
   spdlog::warn("PTZ head: not wired in this build (reported unavailable)");
 
   const std::uint32_t prefault_kib = d.threads.prefault_stack_kib;

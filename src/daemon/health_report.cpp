@@ -82,6 +82,8 @@ void HealthReport::add_metrics(StatsdBatcher& b) {
   }
 
   if (s_.perception_wired) {
+    counter(b, "scans.no_pose", s_.loop.rejected_scans.load(std::memory_order_relaxed),
+            last_no_pose_);
     if (const auto lat = s_.loop.stages.load()) {
       for (int i = 0; i < lat->count; ++i) {
         const std::string tag = std::string("stage:") + lat->names[i].data();

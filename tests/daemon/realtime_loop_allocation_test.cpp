@@ -8,6 +8,7 @@
 #include <cstring>
 #include <new>
 
+#include "sightline/daemon/perception_stage.hpp"
 #include "sightline/daemon/realtime_loop.hpp"
 #include "support/real_capture.hpp"
 
@@ -76,6 +77,77 @@ TEST(RealTimeLoopAllocations, SteadyStateCyclesAllocateNothing) {
   EXPECT_GE(scans, 25U);
   EXPECT_EQ(packet_q->counters().drops(), 0U);
   EXPECT_TRUE(shared->first_packet.load());
+}
+
+// The same with the perception FramePipeline wired in: poses arrive through the pose queue,
+// scans enter the window, and 2 Hz frames (sensor time) run inside loop cycles.
+TEST(RealTimeLoopAllocations, CyclesWithThePerceptionStageAllocateNothing) {
+  const auto packets =
+      test::data_packets(test::read_ethernet_udp(test::real_capture_path("velodyne_vlp16.pcap")));
+  auto packet_q = std::make_unique<DropOldestQueue<PacketSlot>>(256);
+  auto pose_q = std::make_unique<DropOldestQueue<PoseSample>>(256);
+  auto out_q = std::make_unique<DropOldestQueue<OutputRecord>>(256);
+  auto shared = std::make_unique<LoopShared>();
+  auto stage = std::make_unique<PerceptionStage>(perception::PerceptionOptions{});
+  auto loop = std::make_unique<RealTimeLoop>(LoopOptions{}, LoopQueues{*packet_q, *pose_q, *out_q},
+                                             stage.get(), *shared);
+  auto slot = std::make_unique<PacketSlot>();
+  const std::uint32_t span_us = 84 * 1327;
+  const double span_s = (span_us + 1) * 1e-6;
+  // Scan times are the sensor's clock, not the capture's: poses start once the first scan
+  // showed where that clock is.
+  double t0 = 0.0;
+  bool have_t0 = false;
+  double next_pose_t = 0.0;
+  std::size_t frames = 0;
+  const auto feed = [&](int pass) {
+    // Poses (a slow walk along x) up to the end of this pass plus a margin.
+    while (have_t0 && next_pose_t < t0 + (pass + 1) * span_s + 0.2) {
+      PoseSample p;
+      p.t_s = next_pose_t;
+      p.x_m = 0.5 * (next_pose_t - t0);
+      pose_q->push(p);
+      next_pose_t += 0.01;
+    }
+    for (std::uint32_t i = 0; i < packets.size(); ++i) {
+      const auto& p = packets[i].payload;
+      std::memcpy(slot->bytes.data(), p.data(), p.size());
+      std::uint32_t ts = static_cast<std::uint32_t>(slot->bytes[1200] | slot->bytes[1201] << 8 |
+                                                    slot->bytes[1202] << 16) |
+                         static_cast<std::uint32_t>(slot->bytes[1203]) << 24;
+      ts += static_cast<std::uint32_t>(pass) * (span_us + 1);
+      for (int b = 0; b < 4; ++b) slot->bytes[1200 + b] = static_cast<std::uint8_t>(ts >> (8 * b));
+      slot->size = static_cast<std::uint16_t>(p.size());
+      slot->dst_port = 2368;
+      slot->index = static_cast<std::uint32_t>(pass) * 84 + i;
+      slot->time_s = packets[i].host_time_s + pass * span_s;
+      packet_q->push(*slot);
+      if (i % 8 == 7) {
+        loop->cycle();
+        while (out_q->consume_one([&](const OutputRecord& r) {
+          if (r.kind == OutputKind::kFrame) ++frames;
+          if (r.kind == OutputKind::kScan && !have_t0) {
+            // Pass 0's scan starts about where the capture does.
+            t0 = r.scan.start_time_s;
+            next_pose_t = t0 - 0.5;
+            have_t0 = true;
+          }
+        })) {
+        }
+      }
+    }
+  };
+  for (int pass = 0; pass < 12; ++pass) feed(pass);  // warm up: the first frames run here
+  ASSERT_GT(frames, 0U) << "scans " << shared->stream.load().value_or(StreamCounters{}).scans
+                        << " no-pose " << stage->rejected_scans() << " poses "
+                        << pose_q->counters().pushed;
+  const std::size_t frames_before = frames;
+  const std::size_t before = g_allocations.load();
+  for (int pass = 12; pass < 40; ++pass) feed(pass);
+  const std::size_t after = g_allocations.load();
+  EXPECT_EQ(after - before, 0U) << "allocations in real-time loop cycles with perception";
+  EXPECT_GE(frames - frames_before, 4U);
+  EXPECT_EQ(stage->rejected_poses(), 0U);
 }
 
 }  // namespace

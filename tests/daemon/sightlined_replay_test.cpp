@@ -155,7 +155,11 @@ TEST_F(SightlinedReplay, NotifiesReadySendsMetricsWritesOutputsAndExitsCleanlyOn
   EXPECT_EQ(firings, data_packets_ * 24);
   EXPECT_GT(points, 10000U);
   EXPECT_TRUE(fs::exists(out / "proposals.jsonl"));
-  EXPECT_NE(log_text().find("perception frame stage: not wired"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "frames.jsonl"));
+  // Perception is wired; the capture (0.11 s) is shorter than one 2 Hz frame period, and the PTZ
+  // head is not wired: both are said, not faked.
+  EXPECT_NE(log_text().find("perception on, PTZ unavailable (not wired)"), std::string::npos)
+      << log_text();
 }
 
 TEST_F(SightlinedReplay, CheckConfigPrintsTheEffectiveConfigurationAndRejectsUnknownKeys) {
@@ -166,7 +170,7 @@ TEST_F(SightlinedReplay, CheckConfigPrintsTheEffectiveConfigurationAndRejectsUnk
     EXPECT_EQ(ok.wait(milliseconds(10000)), 0);
     const std::string text = log_text();
     EXPECT_NE(text.find("interval_s: 0.2"), std::string::npos) << text;
-    EXPECT_NE(text.find("cycle_us: 5000"), std::string::npos) << text;
+    EXPECT_NE(text.find("cycle_us: 25000"), std::string::npos) << text;
   }
   std::ofstream(dir_ / "bad.yaml") << "threads:\n  realtime: {priority: 45}\n  cylce_us: 100\n";
   DaemonProcess bad({std::string(SIGHTLINE_BINARY_DIR) + "/bin/sightlined", "--check-config",

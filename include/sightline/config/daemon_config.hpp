@@ -25,7 +25,7 @@ struct ThreadsConfig {
   ThreadConfig metrics{0, {}};
   bool lock_memory = true;
   std::uint32_t prefault_stack_kib = 512;
-  std::uint32_t cycle_us = 5000;  // real-time loop period
+  std::uint32_t cycle_us = 25000;  // real-time loop period (a 2 Hz frame fits in one)
   std::uint32_t packet_queue = 4096;
   std::uint32_t pose_queue = 1024;
   std::uint32_t output_queue = 1024;

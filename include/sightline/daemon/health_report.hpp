@@ -48,6 +48,7 @@ class HealthReport {
   std::uint64_t last_packets_ = 0, last_malformed_ = 0, last_lost_ = 0, last_dropped_ = 0;
   std::uint64_t last_scans_ = 0, last_frames_ = 0, last_proposals_ = 0, last_overruns_ = 0;
   std::uint64_t last_pose_ = 0, last_pose_drop_ = 0, last_out_drop_ = 0, last_odom_bad_ = 0;
+  std::uint64_t last_no_pose_ = 0;
   std::uint64_t scans_for_rate_ = 0, frames_for_rate_ = 0;
 };
 

@@ -46,7 +46,7 @@ struct LoopOptions {
   SensorStreamOptions stream;
   std::uint16_t data_port = 2368;
   std::uint16_t position_port = 8308;
-  std::uint32_t cycle_us = 5000;
+  std::uint32_t cycle_us = 25000;
   std::uint32_t max_packets_per_cycle = 512;  // bounds one cycle's work after a stall
 };
 
