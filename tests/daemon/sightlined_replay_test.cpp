@@ -1,6 +1,9 @@
 // sightlined as a process on a replay of a real VLP-16 capture: READY through a NOTIFY_SOCKET
 // stand-in, StatsD lines on a loopback listener, the outputs, and a clean exit on SIGTERM.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <unistd.h>
 
 #include <fstream>
@@ -179,6 +182,97 @@ TEST_F(SightlinedReplay, CheckConfigPrintsTheEffectiveConfigurationAndRejectsUnk
   EXPECT_EQ(bad.wait(milliseconds(10000)), 2);
   const std::string text = log_text();
   EXPECT_NE(text.find("bad.yaml:3: threads.cylce_us: unknown key"), std::string::npos) << text;
+}
+
+// Live mode: the capture's packets sent over loopback to the sensor ports, and odometry as UDP
+// datagrams of TUM lines from a sender on loopback.
+TEST_F(SightlinedReplay, LiveModeTakesPacketsAndOdometryOverLoopback) {
+  std::uint16_t ports[3] = {0, 0, 0};
+  {
+    DatagramListener probes[3] = {DatagramListener::udp_loopback(),
+                                  DatagramListener::udp_loopback(),
+                                  DatagramListener::udp_loopback()};
+    for (int i = 0; i < 3; ++i) ports[i] = probes[i].port();
+  }
+  std::ofstream(dir_ / "live.yaml")
+      << "sensor:\n  bind_address: 127.0.0.1\n  data_port: " << ports[0]
+      << "\n  position_port: " << ports[1] << "\n"
+      << "threads:\n  lock_memory: false\n  receiver: {priority: 0}\n  odometry: {priority: 0}\n"
+         "  realtime: {priority: 0}\n  ptz: {priority: 0}\n"
+      << "odometry_udp:\n  bind_address: 127.0.0.1\n  port: " << ports[2] << "\n"
+      << "metrics:\n  interval_s: 0.2\n  tags: \"robot:test\"\n";
+  auto notify = DatagramListener::unix_socket(dir_ / "notify.sock");
+  auto metrics = DatagramListener::udp_loopback();
+  const fs::path out = dir_ / "out-live";
+  DaemonProcess daemon({std::string(SIGHTLINE_BINARY_DIR) + "/bin/sightlined", "--config",
+                        (dir_ / "live.yaml").string(), "--out", out.string(), "--metrics",
+                        "127.0.0.1:" + std::to_string(metrics.port())},
+                       {"NOTIFY_SOCKET=" + (dir_ / "notify.sock").string()},
+                       dir_ / "sightlined.log");
+  ASSERT_TRUE(daemon.started());
+  // No packet yet: READY comes after threads.ready_timeout_s (5 s) at the latest; the first
+  // packets below make it come sooner. Wait for the sockets to be bound (the log line).
+  for (int i = 0; i < 100 && log_text().find("sightlined: live input") == std::string::npos; ++i) {
+    std::this_thread::sleep_for(milliseconds(50));
+  }
+  ASSERT_NE(log_text().find("sightlined: live input"), std::string::npos) << log_text();
+
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  auto send_to = [&](std::uint16_t port, const void* data, std::size_t size) {
+    sockaddr_in to{};
+    to.sin_family = AF_INET;
+    to.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    to.sin_port = htons(port);
+    ::sendto(fd, data, size, 0, reinterpret_cast<sockaddr*>(&to), sizeof(to));
+  };
+  const auto all = read_ethernet_udp(real_capture_path("velodyne_vlp16.pcap"));
+  for (int k = 0; k < 20; ++k) {
+    const std::string line = std::to_string(1000.0 + k * 0.01) + " 0 0 0 0 0 0 1\n";
+    send_to(ports[2], line.data(), line.size());
+  }
+  send_to(ports[2], "garbage\n", 8);
+  for (const auto& d : all) {
+    send_to(d.dst_port == 2368 ? ports[0] : ports[1], d.payload.data(), d.payload.size());
+    std::this_thread::sleep_for(std::chrono::microseconds(1300));
+  }
+  ::close(fd);
+
+  std::map<std::string, double> counters;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  while (std::chrono::steady_clock::now() < deadline &&
+         (counters["sightline.packets.received"] < static_cast<double>(all.size()) ||
+          counters["sightline.odometry.poses"] < 20)) {
+    const auto d = metrics.receive(500);
+    if (!d) continue;
+    for (const auto& line : lines_of(*d)) {
+      const auto bar = line.find('|');
+      const auto colon = line.find(':');
+      if (line.substr(bar, 3) == "|c|") {
+        counters[line.substr(0, colon)] += std::stod(line.substr(colon + 1));
+      }
+    }
+  }
+  EXPECT_EQ(counters["sightline.packets.received"], static_cast<double>(all.size()));
+  EXPECT_EQ(counters["sightline.odometry.poses"], 20.0);
+  EXPECT_EQ(counters["sightline.odometry.malformed"], 1.0);
+  bool ready = false;
+  while (const auto msg = notify.receive(100)) {
+    if (msg->rfind("READY=1", 0) == 0) ready = true;
+  }
+  EXPECT_TRUE(ready);
+  daemon.signal(SIGINT);
+  const auto status = daemon.wait(milliseconds(10000));
+  ASSERT_TRUE(status.has_value()) << log_text();
+  EXPECT_EQ(*status, 0) << log_text();
+  // The scan in progress is flushed at shutdown: every firing is in scans.jsonl.
+  std::size_t firings = 0;
+  const std::regex firings_re(R"re("firings":(\d+))re");
+  for (const auto& line : read_lines(out / "scans.jsonl")) {
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(line, m, firings_re)) << line;
+    firings += std::stoul(m[1]);
+  }
+  EXPECT_EQ(firings, data_packets_ * 24);
 }
 
 }  // namespace
