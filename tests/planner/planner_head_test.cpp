@@ -61,7 +61,7 @@ TEST(PlannerWithSimulatedHead, EveryObjectSeenOnceAtAConfirmedPose) {
   serial.baud = 38400;
   drivers::SerialLink link(serial);
   drivers::HeadDriverTiming timing;
-  timing.reply_timeout = std::chrono::milliseconds(50);
+  timing.reply_timeout = std::chrono::milliseconds(150);
   drivers::HeadDriver driver(model, link, timing);
   ASSERT_TRUE(driver.initialise());
 

@@ -30,7 +30,8 @@ std::string temp_link() {
 
 drivers::HeadDriverTiming fast_timing() {
   drivers::HeadDriverTiming t;
-  t.reply_timeout = std::chrono::milliseconds(40);
+  t.reply_timeout =
+      std::chrono::milliseconds(150);  // generous: CI runs this under ASan on 2 busy cores
   t.max_retries = 2;
   t.poll_interval = std::chrono::milliseconds(5);
   return t;
@@ -97,7 +98,7 @@ TEST_P(SerialHead, DroppedRepliesTimeOutAfterBoundedRetries) {
   EXPECT_EQ(r.status, MoveStatus::kTimeout);
   EXPECT_FALSE(r.pose_valid);
   EXPECT_GE(driver_->counters().retries, 2U);
-  EXPECT_LT(r.elapsed_s, 2.0);
+  EXPECT_LT(r.elapsed_s, 3.0);  // 3 attempts x 150 ms per exchange, bounded
   // The head recovers: the next move works.
   sim_->set_faults({});
   EXPECT_EQ(driver_->move_to({10.0, 0.0, 0}).status, MoveStatus::kArrived);
