@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -71,7 +72,42 @@ std::string text(const json& j, const std::string& where) {
   return j.get<std::string>();
 }
 
+std::map<std::string, std::vector<double>> visibility_times(const json& v,
+                                                            const std::string& where) {
+  if (!v.is_object() || !v.contains("per_revolution") || !v["per_revolution"].is_object()) {
+    throw EvalInputError(where +
+                         ": expected an object with \"per_revolution\": {id: [[t, returns], ...]}");
+  }
+  std::map<std::string, std::vector<double>> vis;
+  for (const auto& [id, rows] : v["per_revolution"].items()) {
+    auto& times = vis[id];
+    for (const json& r : rows) {
+      if (r.is_array() && !r.empty() && r[0].is_number()) times.push_back(r[0].get<double>());
+    }
+    std::sort(times.begin(), times.end());
+  }
+  return vis;
+}
+
+std::string slurp(const std::string& path, const char* what) {
+  std::ifstream in(path);
+  if (!in) throw EvalInputError(std::string("cannot open ") + what + " " + path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 }  // namespace
+
+void load_visibility(Truth& truth, const std::string& path) {
+  json j;
+  try {
+    j = json::parse(slurp(path, "visibility file"));
+  } catch (const json::parse_error& e) {
+    throw EvalInputError(path + ": not valid JSON (" + e.what() + ")");
+  }
+  truth.visible_at = visibility_times(j, path);
+}
 
 Truth parse_truth(const std::string& contents, const std::string& source) {
   json j;
@@ -130,27 +166,19 @@ Truth parse_truth(const std::string& contents, const std::string& source) {
     t.path.push_back(pose);
   }
   if (t.path.empty()) throw EvalInputError(source + ": path.poses is empty");
-  // Optional: the simulator's per-revolution visibility.
-  if (j.contains("visibility") && j["visibility"].contains("per_revolution")) {
-    std::map<std::string, std::vector<double>> vis;
-    for (const auto& [id, rows] : j["visibility"]["per_revolution"].items()) {
-      auto& times = vis[id];
-      for (const json& r : rows) {
-        if (r.is_array() && !r.empty() && r[0].is_number()) times.push_back(r[0].get<double>());
-      }
-      std::sort(times.begin(), times.end());
-    }
-    t.visible_at = std::move(vis);
-  }
+  // Optional: the simulator's per-revolution visibility, if a file carries it inline.
+  if (j.contains("visibility"))
+    t.visible_at = visibility_times(j["visibility"], source + ": visibility");
   return t;
 }
 
 Truth read_truth(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw EvalInputError("cannot open truth file " + path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return parse_truth(ss.str(), path);
+  Truth truth = parse_truth(slurp(path, "truth file"), path);
+  // `sightline simulate` writes the visibility beside the truth, whose keys are fixed.
+  const auto sibling = std::filesystem::path(path).parent_path() / "visibility.json";
+  if (!truth.visible_at && std::filesystem::exists(sibling))
+    load_visibility(truth, sibling.string());
+  return truth;
 }
 
 }  // namespace sightline::eval

@@ -41,7 +41,8 @@ struct Truth {
   double duration_s = 0.0;
   std::vector<TruthObject> objects;
   std::vector<TruthPose> path;  // time-ordered
-  // Revolution mid-times at which each object (by id) had LiDAR returns, if the file says.
+  // Revolution mid-times at which each object (by id) had LiDAR returns, if known: from an
+  // inline "visibility" key or a visibility.json (see load_visibility).
   std::optional<std::map<std::string, std::vector<double>>> visible_at;
 
   // True LiDAR pose at t (linear position, slerp rotation); clamped to the path's ends.
@@ -52,6 +53,9 @@ struct Truth {
 
 // Parses truth JSON text; errors name `source` and the missing or malformed key.
 Truth parse_truth(const std::string& text, const std::string& source);
+// Reads the truth, and the visibility from visibility.json beside it when present.
 Truth read_truth(const std::string& path);
+// Replaces truth.visible_at with the file's {"per_revolution": {id: [[t, returns], ...]}}.
+void load_visibility(Truth& truth, const std::string& path);
 
 }  // namespace sightline::eval

@@ -20,11 +20,13 @@ struct EvaluateArgs {
   std::string run;
   std::string out;
   double match_distance_m = 0.3;
+  std::string visibility;  // default: visibility.json beside the truth, if any
 };
 
 void run_evaluate(const EvaluateArgs& args) {
   namespace fs = std::filesystem;
-  const eval::Truth truth = eval::read_truth(args.truth);
+  eval::Truth truth = eval::read_truth(args.truth);
+  if (!args.visibility.empty()) eval::load_visibility(truth, args.visibility);
   std::vector<eval::RunRecords> modes;
   std::optional<eval::RunRecords> main;
   const fs::path root(args.run);
@@ -124,6 +126,9 @@ void add_evaluate_command(CLI::App& app) {
       ->required()
       ->check(CLI::ExistingDirectory);
   cmd->add_option("--out", args->out, "Report folder (default RUN/evaluation)");
+  cmd->add_option("--visibility", args->visibility,
+                  "Per-object line-of-sight times (default: visibility.json beside the truth)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--match-distance", args->match_distance_m,
                   "Matching distance to the oriented box [m]")
       ->check(CLI::Range(0.0, 5.0))

@@ -65,7 +65,7 @@ Eigen::Isometry3d odometry_pose(const Eigen::Isometry3d& truth, double walked_m,
 }
 
 void write_truth(const std::filesystem::path& file, const SimulateArgs& a, const sim::Scene& scene,
-                 const sim::LeggedTrajectory& traj, const sim::LidarSimulator& lidar) {
+                 const sim::LeggedTrajectory& traj) {
   json objects = json::array();
   for (const sim::ObjectTruth& o : scene.objects) {
     objects.push_back(
@@ -82,10 +82,26 @@ void write_truth(const std::filesystem::path& file, const SimulateArgs& a, const
     const double t = t0 + k / 50.0;
     poses.push_back(pose_row(t, traj.pose(t)));
   }
-  // Extra keys (allowed by the truth format): per-revolution LiDAR returns on each object, so
-  // that the evaluation knows when an object was really in line of sight.
+  const json truth = {
+      {"scene", std::string(sim::scene_kind_name(scene.kind))},
+      {"seed", a.seed},
+      {"duration_s", a.duration_s},
+      {"objects", objects},
+      {"path", {{"fields", {"t", "x", "y", "z", "qx", "qy", "qz", "qw"}}, {"poses", poses}}},
+  };
+  std::ofstream out(file);
+  out << truth.dump(1) << '\n';
+  if (!out) throw std::runtime_error("cannot write " + file.string());
+}
+
+// Beside the truth (whose keys are fixed): per-revolution LiDAR returns on each object, i.e.
+// when it was in line of sight, and the sensor and odometry settings of the mission.
+void write_visibility(const std::filesystem::path& file, const SimulateArgs& a,
+                      const sim::Scene& scene, const sim::LeggedTrajectory& traj,
+                      const sim::LidarSimulator& lidar) {
   json visibility = json::object();
   const double rev = lidar.revolution_period_s();
+  const double t0 = traj.start_time_s();
   for (std::size_t i = 0; i < scene.objects.size(); ++i) {
     json rows = json::array();
     const auto& hits = lidar.object_hits()[i];
@@ -94,13 +110,9 @@ void write_truth(const std::filesystem::path& file, const SimulateArgs& a, const
     }
     visibility[scene.objects[i].id] = rows;
   }
-  const json truth = {
-      {"scene", std::string(sim::scene_kind_name(scene.kind))},
-      {"seed", a.seed},
-      {"duration_s", a.duration_s},
-      {"objects", objects},
-      {"path", {{"fields", {"t", "x", "y", "z", "qx", "qy", "qz", "qw"}}, {"poses", poses}}},
-      {"visibility", {{"fields", {"t", "returns"}}, {"per_revolution", visibility}}},
+  const json j = {
+      {"fields", {"t", "returns"}},
+      {"per_revolution", visibility},
       {"sensor",
        {{"model", "vlp16"},
         {"rpm", a.rpm},
@@ -110,7 +122,7 @@ void write_truth(const std::filesystem::path& file, const SimulateArgs& a, const
       {"odometry", {{"drift_per_m", a.odom_drift}, {"noise_m", a.odom_noise_m}, {"rate_hz", 100}}},
   };
   std::ofstream out(file);
-  out << truth.dump(1) << '\n';
+  out << j.dump(1) << '\n';
   if (!out) throw std::runtime_error("cannot write " + file.string());
 }
 
@@ -159,7 +171,8 @@ void run_simulate(const SimulateArgs& a) {
                         q.z(), q.w());
   }
   if (!odom) throw std::runtime_error("cannot write " + (dir / "odom.tum").string());
-  write_truth(dir / "truth.json", a, scene, traj, lidar);
+  write_truth(dir / "truth.json", a, scene, traj);
+  write_visibility(dir / "visibility.json", a, scene, traj, lidar);
 
   int artifacts = 0;
   for (const auto& o : scene.objects) artifacts += o.category == "artifact" ? 1 : 0;
@@ -168,7 +181,7 @@ void run_simulate(const SimulateArgs& a) {
       "{} pcap records, ray casting {:.2f} s\n",
       a.duration_s, a.scene, a.seed, scene.mesh.size(), scene.objects.size(), artifacts,
       pcap.records(), cast_s);
-  fmt::print("wrote {}/scan.pcap, odom.tum, truth.json\n", dir.string());
+  fmt::print("wrote {}/scan.pcap, odom.tum, truth.json, visibility.json\n", dir.string());
 }
 
 }  // namespace

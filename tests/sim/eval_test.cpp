@@ -141,6 +141,22 @@ TEST(Evaluate, StaticCameraNeedsLineOfSightWhenTheTruthRecordsIt) {
   EXPECT_EQ(m.rock_proposed_frames, 0U);
 }
 
+TEST(Evaluate, ReadsTheVisibilityFileBesideTheTruth) {
+  const auto dir = std::filesystem::temp_directory_path() / "sightline_eval_test_visibility";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "truth.json") << truth_text();
+  const Truth without = read_truth((dir / "truth.json").string());
+  EXPECT_FALSE(without.visible("A01", 104.0, 0.1).has_value());
+  std::ofstream(dir / "visibility.json")
+      << R"({"fields":["t","returns"],"per_revolution":{"A01":[[104.02,40]],"A02":[]}})";
+  const Truth with = read_truth((dir / "truth.json").string());
+  EXPECT_EQ(with.visible("A01", 104.0, 0.1), std::optional<bool>(true));
+  EXPECT_EQ(with.visible("A01", 103.0, 0.1), std::optional<bool>(false));
+  EXPECT_EQ(with.visible("A02", 104.0, 0.1), std::optional<bool>(false));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Evaluate, NamesTheMissingKeyAndTheBadLine) {
   try {
     parse_truth(R"({"scene":"mine","seed":1,"duration_s":3,"objects":[{"id":"A01","class":"x",

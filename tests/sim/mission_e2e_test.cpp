@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -26,6 +27,18 @@ TEST(MissionEndToEnd, ReplayOfAShortMineMissionFindsItsLargeArtifacts) {
                 SIGHTLINE_SOURCE_DIR + "/config/sightline.yaml --out " + out),
             0);
   ASSERT_EQ(run(bin + " evaluate --truth " + sim + "/truth.json --run " + out), 0);
+
+  // truth.json carries exactly the keys issue 4 fixes; the visibility lives beside it.
+  std::ifstream truth_in(fs::path(sim) / "truth.json");
+  const auto truth = nlohmann::json::parse(truth_in);
+  std::vector<std::string> keys;
+  for (const auto& [key, value] : truth.items()) keys.push_back(key);
+  EXPECT_EQ(keys, (std::vector<std::string>{"duration_s", "objects", "path", "scene", "seed"}));
+  std::vector<std::string> object_keys;
+  for (const auto& [key, value] : truth["objects"][0].items()) object_keys.push_back(key);
+  EXPECT_EQ(object_keys,
+            (std::vector<std::string>{"category", "center", "class", "id", "obb", "reflectivity"}));
+  EXPECT_TRUE(fs::exists(fs::path(sim) / "visibility.json"));
 
   std::ifstream in(fs::path(out) / "evaluation" / "metrics.json");
   ASSERT_TRUE(in.good());
