@@ -19,3 +19,16 @@ if(NOT SIGHTLINE_SANITIZE)
     SOURCES allocation_test.cpp
     LIBS sightline::sightline_perception)
 endif()
+if(NOT SIGHTLINE_CORE_ONLY)
+  sightline_test(perception_config_test
+    SOURCES perception_config_test.cpp
+    LIBS sightline::sightline_config)
+endif()
+# Through the real binary: simulate (issue 4), replay, match against the truth.
+if(NOT SIGHTLINE_CORE_ONLY AND TARGET sightline)
+  find_package(nlohmann_json 3 REQUIRED)
+  sightline_test(perception_replay_e2e_test
+    SOURCES replay_e2e_test.cpp
+    LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(perception_replay_e2e_test sightline)
+endif()
