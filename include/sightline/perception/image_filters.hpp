@@ -43,6 +43,9 @@ class MaskedGaussianSmoother {
   std::vector<float> row_r_;  // one row of scratch per channel
   std::vector<float> row_i_;
   std::vector<float> row_m_;
+  std::vector<float> pad_r_;  // a row with wrapped margins, per channel
+  std::vector<float> pad_i_;
+  std::vector<float> pad_m_;
 };
 
 // Normal per pixel: mean of the unit cross products of the available pairs of neighbouring

@@ -56,30 +56,40 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
       // previous row of this column is the first guess (it changes slowly up a column), so a
       // pixel costs two or three distance tests instead of up to max_baseline_rows.
       int partner = -1;
-      const int guess = hint_[col];
-      const int g = row - guess;
-      if (g >= 0 && image.valid(g * cols + col)) {
-        const auto far_enough = [&](int k) {
-          const int q = (row - k) * cols + col;
-          return image.valid(q) && (image.xyz[q] - x).squaredNorm() >= min_base2;
-        };
+      const auto far_enough = [&](int k) {
+        const int q = (row - k) * cols + col;
+        return image.valid(q) && (image.xyz[q] - x).squaredNorm() >= min_base2;
+      };
+      const int guess = std::min(hint_[col], row);
+      if (row >= 1 && far_enough(1)) {
+        partner = p - cols;  // the adjacent row already is (a depth jump, or sparse rows)
+      } else if (guess >= 1 && far_enough(guess)) {
         int k = guess;
-        if (far_enough(k)) {
-          while (k > 1 && far_enough(k - 1)) --k;
-          partner = (row - k) * cols + col;
-        }
-      }
-      for (int dir = -1; dir <= 1 && partner < 0; dir += 2) {
-        int fallback = -1;
-        for (int k = 1; k <= max_rows; ++k) {
-          const int r = row + dir * k;
-          if (r < 0 || r >= rows) break;
-          const int q = r * cols + col;
+        while (k > 1 && far_enough(k - 1)) --k;
+        partner = (row - k) * cols + col;
+      } else if (guess >= 1) {
+        // Too short (or empty) at the guess: continue further down from there.
+        int fallback = image.valid((row - guess) * cols + col) ? (row - guess) * cols + col : -1;
+        for (int k = guess + 1; k <= max_rows && row - k >= 0; ++k) {
+          const int q = (row - k) * cols + col;
           if (!image.valid(q)) continue;
           fallback = q;
           if ((image.xyz[q] - x).squaredNorm() >= min_base2) break;
         }
+        if (fallback < 0) {  // nothing at or beyond the guess: the nearer rows
+          for (int k = guess - 1; k >= 1 && fallback < 0; --k) {
+            if (image.valid((row - k) * cols + col)) fallback = (row - k) * cols + col;
+          }
+        }
         partner = fallback;
+      }
+      if (partner < 0) {  // the lowest rows: nothing below, measure against the rows above
+        for (int k = 1; k <= max_rows && row + k < rows; ++k) {
+          const int q = (row + k) * cols + col;
+          if (!image.valid(q)) continue;
+          partner = q;
+          if ((image.xyz[q] - x).squaredNorm() >= min_base2) break;
+        }
       }
       if (partner >= 0 && partner < p) hint_[col] = row - partner / cols;
       if (partner < 0) continue;

@@ -13,7 +13,10 @@ MaskedGaussianSmoother::MaskedGaussianSmoother(const ProjectionOptions& projecti
       weight_sum_(range_sum_.size()),
       row_r_(static_cast<std::size_t>(projection.cols)),
       row_i_(row_r_.size()),
-      row_m_(row_r_.size()) {
+      row_m_(row_r_.size()),
+      pad_r_(row_r_.size() + 2 * static_cast<std::size_t>(radius_)),
+      pad_i_(pad_r_.size()),
+      pad_m_(pad_r_.size()) {
   const double sigma = std::max(options.sigma_px, 1e-3);
   for (int k = 0; k <= radius_; ++k) {
     weights_[k] = static_cast<float>(std::exp(-0.5 * k * k / (sigma * sigma)));
@@ -38,31 +41,41 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
   float* is = intensity_sum_.data();
   for (int row = 0; row < rows; ++row) {
     const std::size_t base = static_cast<std::size_t>(row) * cols;
-    const float* in_r = image.range.data() + base;
-    const float* in_i = image.intensity.data() + base;
-    const float* in_m = mask + base;
-    float* out_r = row_r_.data();
-    float* out_i = row_i_.data();
+    // Wrapped copies of the row, `r` pixels of margin each side, so the taps need no index
+    // arithmetic and the loops vectorise.
+    float* pad_r = pad_r_.data();
+    float* pad_i = pad_i_.data();
+    float* pad_m = pad_m_.data();
+    const auto wrap_copy = [&](const float* in, float* pad) {
+      std::copy(in, in + cols, pad + r);
+      std::copy(in + cols - r, in + cols, pad);
+      std::copy(in, in + r, pad + r + cols);
+    };
+    wrap_copy(image.range.data() + base, pad_r);
+    wrap_copy(image.intensity.data() + base, pad_i);
+    wrap_copy(mask + base, pad_m);
+    float* out_r = rs + base;
+    float* out_i = is + base;
     float* out_m = row_m_.data();
     for (int col = 0; col < cols; ++col) {
-      out_r[col] = weights_[0] * in_r[col];
-      out_i[col] = weights_[0] * in_i[col];
-      out_m[col] = weights_[0] * in_m[col];
+      out_r[col] = weights_[0] * pad_r[col + r];
+      out_i[col] = weights_[0] * pad_i[col + r];
+      out_m[col] = weights_[0] * pad_m[col + r];
     }
     for (int k = 1; k <= r; ++k) {
       const float w = weights_[k];
+      const float* ar = pad_r + r - k;
+      const float* br = pad_r + r + k;
+      const float* ai = pad_i + r - k;
+      const float* bi = pad_i + r + k;
+      const float* am = pad_m + r - k;
+      const float* bm = pad_m + r + k;
       for (int col = 0; col < cols; ++col) {
-        int a = col - k;
-        int b = col + k;
-        a = a < 0 ? a + cols : a;
-        b = b >= cols ? b - cols : b;
-        out_r[col] += w * (in_r[a] + in_r[b]);
-        out_i[col] += w * (in_i[a] + in_i[b]);
-        out_m[col] += w * (in_m[a] + in_m[b]);
+        out_r[col] += w * (ar[col] + br[col]);
+        out_i[col] += w * (ai[col] + bi[col]);
+        out_m[col] += w * (am[col] + bm[col]);
       }
     }
-    std::copy(out_r, out_r + cols, rs + base);
-    std::copy(out_i, out_i + cols, is + base);
     std::copy(out_m, out_m + cols, mask + base);  // the mask row is no longer needed
   }
   // Vertical pass (no wrap), written only where a measurement exists.
