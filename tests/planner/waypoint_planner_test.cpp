@@ -126,5 +126,22 @@ TEST(WaypointPlanner, NoObservedObjectIsRevisitedOverManyFrames) {
   EXPECT_GT(planner.counters().already_observed, 50U);
 }
 
+TEST(WaypointPlanner, ReaimsFromTheWorldCentreWithTheCurrentPose) {
+  WaypointPlanner planner(test::fast_visca_head(), test_config());
+  const Box b{{10, 0, 0}, {1, 1, 1}};
+  ASSERT_TRUE(planner.plan(proposal_of(b, 0.0)).unique());
+  // The robot turned 90 deg left before the head's turn came: the object is now on its right.
+  const Eigen::Isometry3d turned(Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()));
+  Waypoint w;
+  ASSERT_TRUE(planner.next(0.5, turned, w));
+  EXPECT_NEAR(w.pose.pan_deg, -90.0, 1e-9);
+  EXPECT_NEAR(w.center_lidar.y(), -10.0, 1e-9);
+  // Turned 180 deg: behind the head, beyond its 170 deg pan; skipped and counted.
+  ASSERT_TRUE(planner.plan(proposal_of(b, 1.0)).unique());
+  const Eigen::Isometry3d behind(Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitZ()));
+  EXPECT_FALSE(planner.next(1.5, behind, w));
+  EXPECT_EQ(planner.counters().out_of_reach_at_pop, 1U);
+}
+
 }  // namespace
 }  // namespace sightline::planner

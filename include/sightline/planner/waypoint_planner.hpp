@@ -66,7 +66,8 @@ struct PlannerCounters {
   std::uint64_t planned = 0;
   std::uint64_t merged = 0;
   std::uint64_t already_observed = 0;
-  std::uint64_t skipped_at_pop = 0;  // queued, then seen by another capture before its turn
+  std::uint64_t skipped_at_pop = 0;       // queued, then seen by another capture before its turn
+  std::uint64_t out_of_reach_at_pop = 0;  // the robot turned away before its turn
   std::uint64_t out_of_reach = 0;
   std::uint64_t captures_marked = 0;
 };
@@ -87,6 +88,9 @@ class WaypointPlanner {
   // covered since they were queued are skipped (counted as already observed). False when none
   // is pending.
   bool next(double now_s, Waypoint& out);
+  // As next(), then re-aims the waypoint from its world centre with the robot's pose now (the
+  // robot moved since it was planned). Waypoints now out of the head's reach are skipped.
+  bool next(double now_s, const Eigen::Isometry3d& T_world_lidar_now, Waypoint& out);
 
   // After a capture: marks the frustum of the camera at the ACHIEVED head pose as observed.
   // `depth_m(dir_world)` returns the LiDAR range along a world-frame unit direction from the

@@ -117,4 +117,27 @@ bool WaypointPlanner::next(double now_s, Waypoint& out) {
   return false;
 }
 
+bool WaypointPlanner::next(double now_s, const Eigen::Isometry3d& T_world_lidar_now,
+                           Waypoint& out) {
+  while (next(now_s, out)) {
+    ptz::AimRequest request;
+    request.center_lidar = T_world_lidar_now.inverse() * out.center_world;
+    request.object_size_m = out.extent_m.cwiseAbs().maxCoeff();
+    request.image_fraction = config_.image_fraction;
+    ptz::AimResult aim;
+    if (ptz::aim_at(head_, request, aim) != ptz::AimError::kNone) {
+      ++counters_.out_of_reach_at_pop;
+      continue;
+    }
+    out.pose = aim.pose;
+    out.center_lidar = request.center_lidar;
+    out.range_m = aim.range_m;
+    out.hfov_deg = aim.hfov_deg;
+    out.vfov_deg = ptz::vfov_deg_for_hfov(aim.hfov_deg, head_.image_aspect);
+    out.eye_world = T_world_lidar_now * head_.T_lidar_ptz.translation();
+    return true;
+  }
+  return false;
+}
+
 }  // namespace sightline::planner
