@@ -41,7 +41,8 @@ class ScanAssembler {
   // Returns true when the firing starts a new revolution.
   bool crosses_cut(const FiringInfo& firing);
   void start_scan(bool partial);
-  void append_firing(const DecodedPacket& packet, int firing, std::uint32_t packet_index);
+  // Appends firings [begin, end) of the packet, dropping (and counting) what does not fit.
+  void append_firings(const DecodedPacket& packet, int begin, int end, std::uint32_t packet_index);
 
   ScanAssemblerOptions options_;
   Scan current_;
@@ -55,18 +56,24 @@ template <class OnScan>
 void ScanAssembler::add(const DecodedPacket& packet, std::uint32_t packet_index,
                         std::uint32_t lost_before, OnScan&& on_scan) {
   current_.lost_packets += lost_before;
+  int run_start = 0;  // firings [run_start, f) go to the current scan in one copy
   for (int f = 0; f < packet.firing_count; ++f) {
     const FiringInfo& firing = packet.firings[f];
     const bool paused =
         have_previous_ && firing.time_s - previous_time_s_ > options_.max_firing_gap_s;
-    if (crosses_cut(firing) || paused) {
+    const bool crossed = crosses_cut(firing);
+    have_previous_ = true;
+    previous_time_s_ = firing.time_s;
+    if (crossed || paused) {
+      append_firings(packet, run_start, f, packet_index);
       if (!current_.firings.empty()) on_scan(std::as_const(current_));
       start_scan(paused);
       // Packets lost right at the seam may have held either scan's firings: flag both.
       if (f == 0) current_.lost_packets = lost_before;
+      run_start = f;
     }
-    append_firing(packet, f, packet_index);
   }
+  append_firings(packet, run_start, packet.firing_count, packet_index);
 }
 
 template <class OnScan>

@@ -35,32 +35,48 @@ void ScanAssembler::start_scan(bool partial) {
   current_.end_time_s = 0.0;
 }
 
-void ScanAssembler::append_firing(const DecodedPacket& packet, int firing,
-                                  std::uint32_t packet_index) {
-  const FiringInfo& info = packet.firings[firing];
-  have_previous_ = true;
-  previous_time_s_ = info.time_s;
-  const std::size_t room_points = current_.points.capacity() - current_.points.size();
-  if (current_.firings.size() == current_.firings.capacity() || info.point_count > room_points) {
-    current_.overflowed = true;
-    current_.dropped_points += info.point_count;
-    return;
-  }
-  if (current_.firings.empty()) current_.start_time_s = info.time_s;
-  ScanFiring& out = current_.firings.emplace_back();
-  out.time_s = info.time_s;
-  out.azimuth_deg = info.azimuth_deg;
-  out.packet_index = packet_index;
-  out.first_point = static_cast<std::uint32_t>(current_.points.size());
-  out.point_count = info.point_count;
-  out.firing_in_packet = static_cast<std::uint8_t>(firing);
-  out.return_mask = info.return_mask;
-  const LidarPoint* first = packet.points.data() + info.first_point;
-  // Within the reserved capacity (checked above): insert never reallocates here.
-  current_.points.insert(current_.points.end(), first, first + info.point_count);
-  current_.end_time_s = info.time_s;
-  if (info.point_count > 0) {
-    current_.end_time_s = std::max(current_.end_time_s, first[info.point_count - 1].time_s);
+void ScanAssembler::append_firings(const DecodedPacket& packet, int begin, int end,
+                                   std::uint32_t packet_index) {
+  for (int f = begin; f < end; ++f) {
+    const FiringInfo& info = packet.firings[f];
+    const std::size_t room_points = current_.points.capacity() - current_.points.size();
+    if (current_.firings.size() == current_.firings.capacity() || info.point_count > room_points) {
+      current_.overflowed = true;
+      current_.dropped_points += info.point_count;
+      continue;
+    }
+    if (current_.firings.empty()) current_.start_time_s = info.time_s;
+    ScanFiring& out = current_.firings.emplace_back();
+    out.time_s = info.time_s;
+    out.azimuth_deg = info.azimuth_deg;
+    out.packet_index = packet_index;
+    out.first_point = static_cast<std::uint32_t>(current_.points.size());
+    out.point_count = info.point_count;
+    out.firing_in_packet = static_cast<std::uint8_t>(f);
+    out.return_mask = info.return_mask;
+    // Points of consecutive firings are contiguous in the packet: copy each run once.
+    const LidarPoint* first = packet.points.data() + info.first_point;
+    int last = f;
+    std::size_t count = info.point_count;
+    while (last + 1 < end && current_.firings.size() < current_.firings.capacity() &&
+           count + packet.firings[last + 1].point_count <= room_points) {
+      ++last;
+      const FiringInfo& next = packet.firings[last];
+      ScanFiring& more = current_.firings.emplace_back();
+      more.time_s = next.time_s;
+      more.azimuth_deg = next.azimuth_deg;
+      more.packet_index = packet_index;
+      more.first_point = static_cast<std::uint32_t>(current_.points.size() + count);
+      more.point_count = next.point_count;
+      more.firing_in_packet = static_cast<std::uint8_t>(last);
+      more.return_mask = next.return_mask;
+      count += next.point_count;
+    }
+    // Within the reserved capacity (checked above): insert never reallocates here.
+    current_.points.insert(current_.points.end(), first, first + count);
+    current_.end_time_s = packet.firings[last].time_s;
+    if (count > 0) current_.end_time_s = std::max(current_.end_time_s, first[count - 1].time_s);
+    f = last;
   }
 }
 
