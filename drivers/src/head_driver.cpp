@@ -135,13 +135,28 @@ HeadDriver::Wait HeadDriver::visca_inquiry(const ViscaFrame& frame, std::size_t 
   return Wait::kTimeout;
 }
 
-bool HeadDriver::initialise() {
+bool HeadDriver::initialise(bool address_set) {
   start_exchange();
   if (model_.protocol != HeadProtocol::kVisca) {
     PtzPose pose;
     return query_pelco(pose);  // Pelco-D has no reset handshake: a position answer will do
   }
   ViscaReply reply;
+  if (address_set) {
+    // 88 30 01 FF travels the chain; it comes back as 88 30 0x FF, x = cameras + 1.
+    bool answered = false;
+    for (int attempt = 0; attempt <= timing_.max_retries && !answered; ++attempt) {
+      if (!link_.send(visca_address_set().bytes())) return false;
+      const auto deadline = Clock::now() + timing_.reply_timeout;
+      while (!answered && next_visca_reply(reply, deadline) == Wait::kGot) {
+        if (reply.kind == ViscaReplyKind::kAddressSet) {
+          answered = true;
+          chain_cameras_ = reply.data()[0] - 1;
+        }
+      }
+    }
+    if (!answered) return false;
+  }
   int attempts = 0;
   return visca_command(visca_if_clear(model_.address), reply, attempts) == Wait::kGot &&
          reply.kind == ViscaReplyKind::kCompletion;

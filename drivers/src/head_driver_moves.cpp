@@ -170,13 +170,22 @@ MoveResult HeadDriver::move_pelco(const PtzPose& target) {
   }
   ++r.attempts;
   // No ACK in Pelco-D: poll the position until it is on target or the move times out.
+  // Within tolerance is not yet stopped: the head may still be creeping the last fraction of a
+  // degree, so also wait for two equal readings in a row.
   const auto deadline = after_s(model_.move_timeout_s);
+  PtzPose previous;
+  bool have_previous = false;
   for (;;) {
     r.pose_valid = query_pelco(r.achieved);
-    if (r.pose_valid && within_tolerance(r.achieved, target)) {
+    const bool still = have_previous && std::abs(r.achieved.pan_deg - previous.pan_deg) < 0.005 &&
+                       std::abs(r.achieved.tilt_deg - previous.tilt_deg) < 0.005 &&
+                       std::abs(r.achieved.zoom - previous.zoom) < 0.5;
+    if (r.pose_valid && still && within_tolerance(r.achieved, target)) {
       r.status = MoveStatus::kArrived;
       return r;
     }
+    previous = r.achieved;
+    have_previous = r.pose_valid;
     if (!link_.connected()) {
       r.status = MoveStatus::kLinkDown;
       return r;

@@ -74,7 +74,10 @@ class SerialHead : public ::testing::TestWithParam<ptz::HeadProtocol> {
 };
 
 TEST_P(SerialHead, MovesAndConfirmsTheAchievedPose) {
-  ASSERT_TRUE(driver_->initialise());
+  ASSERT_TRUE(driver_->initialise(/*address_set=*/true));
+  if (GetParam() == ptz::HeadProtocol::kVisca) {
+    EXPECT_EQ(driver_->chain_cameras(), 1);
+  }
   const ptz::PtzPose targets[] = {{-40.0, 10.0, 0x2000}, {25.5, -12.25, 0x0800}, {0, 0, 0}};
   for (const ptz::PtzPose& target : targets) {
     const auto r = driver_->move_to(target);

@@ -54,8 +54,12 @@ class HeadDriver {
  public:
   HeadDriver(const ptz::HeadModel& model, ByteLink& link, HeadDriverTiming timing = {});
 
-  // VISCA: IF_Clear, so a head left busy by a previous run accepts commands. True if answered.
-  bool initialise();
+  // VISCA: AddressSet (serial daisy chains only; the BRC-Z330 list says send it first), then
+  // IF_Clear, so a head left busy by a previous run accepts commands. Pelco-D: one position
+  // query. True if the head answered.
+  bool initialise(bool address_set = false);
+  // Cameras on the VISCA chain, from the last AddressSet reply (0 if never asked).
+  int chain_cameras() const { return chain_cameras_; }
   MoveResult move_to(const ptz::PtzPose& target);
   // Asks the head where it is now.
   bool query_pose(ptz::PtzPose& pose);
@@ -87,8 +91,9 @@ class HeadDriver {
   ptz::PelcoFrameStream pelco_in_;
   std::uint8_t buffer_[64] = {};
   std::span<const std::uint8_t> pending_;  // received, not yet parsed
-  std::uint8_t completed_ = 0;             // bit s: a Completion for socket s arrived
-  std::uint8_t failed_ = 0;                // bit s: an error reply for socket s arrived
+  int chain_cameras_ = 0;
+  std::uint8_t completed_ = 0;  // bit s: a Completion for socket s arrived
+  std::uint8_t failed_ = 0;     // bit s: an error reply for socket s arrived
   HeadDriverCounters counters_;
 };
 
