@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <memory>
 #include <stdexcept>
 #include <vector>
@@ -25,6 +26,13 @@ struct BenchFrameArgs {
   double noise_m = 0.01;
   std::uint32_t seed = 7;
 };
+
+// CPU time of this thread [ms]: unlike wall time, not inflated by other processes' load.
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
 
 double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
@@ -47,23 +55,31 @@ void run_bench_frame(const BenchFrameArgs& args) {
   }
 
   std::vector<std::vector<double>> stage_ms(kStageCount);
+  std::vector<std::vector<double>> stage_cpu_ms(kStageCount);
   std::vector<double> total_ms;
+  std::vector<double> total_cpu_ms;
   for (auto& v : stage_ms) v.reserve(static_cast<std::size_t>(args.frames));
   total_ms.reserve(static_cast<std::size_t>(args.frames));
   std::size_t proposals = 0;
   std::size_t clusters = 0;
   for (int f = 0; f < args.frames; ++f) {
     double total = 0.0;
+    double total_cpu = 0.0;
     const FrameResult& frame = pipeline->process_frame([&](Stage stage, auto&& fn) {
+      const double cpu_start = thread_cpu_ms();
       const auto start = std::chrono::steady_clock::now();
       fn();
       const double ms =
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
               .count();
+      const double cpu = thread_cpu_ms() - cpu_start;
       stage_ms[static_cast<int>(stage)].push_back(ms);
+      stage_cpu_ms[static_cast<int>(stage)].push_back(cpu);
       total += ms;
+      total_cpu += cpu;
     });
     total_ms.push_back(total);
+    total_cpu_ms.push_back(total_cpu);
     proposals += frame.proposals.size();
     clusters += frame.clusters.size();
   }
@@ -73,11 +89,12 @@ void run_bench_frame(const BenchFrameArgs& args) {
   fmt::print("memory:       {:.1f} MiB preallocated\n", pipeline->memory_bytes() / 1048576.0);
   fmt::print("frames:       {} ({} clusters per frame, {} proposals in all)\n", args.frames,
              args.frames > 0 ? clusters / static_cast<std::size_t>(args.frames) : 0, proposals);
-  fmt::print("median per stage [ms]:\n");
+  fmt::print("median per stage [ms]:   wall   thread CPU\n");
   for (int s = 0; s < kStageCount; ++s) {
-    fmt::print("  {:<12}{:8.3f}\n", to_string(static_cast<Stage>(s)), median(stage_ms[s]));
+    fmt::print("  {:<12}{:12.3f}{:12.3f}\n", to_string(static_cast<Stage>(s)), median(stage_ms[s]),
+               median(stage_cpu_ms[s]));
   }
-  fmt::print("  {:<12}{:8.3f}\n", "total", median(total_ms));
+  fmt::print("  {:<12}{:12.3f}{:12.3f}\n", "total", median(total_ms), median(total_cpu_ms));
 }
 
 }  // namespace
