@@ -54,9 +54,9 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
     wrap_copy(image.range.data() + base, pad_r);
     wrap_copy(image.intensity.data() + base, pad_i);
     wrap_copy(mask + base, pad_m);
-    float* out_r = rs + base;
-    float* out_i = is + base;
-    float* out_m = row_m_.data();
+    float* __restrict out_r = rs + base;
+    float* __restrict out_i = is + base;
+    float* __restrict out_m = row_m_.data();
     for (int col = 0; col < cols; ++col) {
       out_r[col] = weights_[0] * pad_r[col + r];
       out_i[col] = weights_[0] * pad_i[col + r];
@@ -64,12 +64,12 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
     }
     for (int k = 1; k <= r; ++k) {
       const float w = weights_[k];
-      const float* ar = pad_r + r - k;
-      const float* br = pad_r + r + k;
-      const float* ai = pad_i + r - k;
-      const float* bi = pad_i + r + k;
-      const float* am = pad_m + r - k;
-      const float* bm = pad_m + r + k;
+      const float* __restrict ar = pad_r + r - k;
+      const float* __restrict br = pad_r + r + k;
+      const float* __restrict ai = pad_i + r - k;
+      const float* __restrict bi = pad_i + r + k;
+      const float* __restrict am = pad_m + r - k;
+      const float* __restrict bm = pad_m + r + k;
       for (int col = 0; col < cols; ++col) {
         out_r[col] += w * (ar[col] + br[col]);
         out_i[col] += w * (ai[col] + bi[col]);
@@ -79,9 +79,9 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
     std::copy(out_m, out_m + cols, mask + base);  // the mask row is no longer needed
   }
   // Vertical pass (no wrap), written only where a measurement exists.
-  float* acc_r = row_r_.data();
-  float* acc_i = row_i_.data();
-  float* acc_m = row_m_.data();
+  float* __restrict acc_r = row_r_.data();
+  float* __restrict acc_i = row_i_.data();
+  float* __restrict acc_m = row_m_.data();
   for (int row = 0; row < rows; ++row) {
     std::fill(acc_r, acc_r + cols, 0.0F);
     std::fill(acc_i, acc_i + cols, 0.0F);
@@ -90,11 +90,13 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
       const int q = row + k;
       if (q < 0 || q >= rows) continue;
       const float w = weights_[k < 0 ? -k : k];
-      const std::size_t base = static_cast<std::size_t>(q) * cols;
+      const float* __restrict in_r = rs + static_cast<std::size_t>(q) * cols;
+      const float* __restrict in_i = is + static_cast<std::size_t>(q) * cols;
+      const float* __restrict in_m = mask + static_cast<std::size_t>(q) * cols;
       for (int col = 0; col < cols; ++col) {
-        acc_r[col] += w * rs[base + col];
-        acc_i[col] += w * is[base + col];
-        acc_m[col] += w * mask[base + col];
+        acc_r[col] += w * in_r[col];
+        acc_i[col] += w * in_i[col];
+        acc_m[col] += w * in_m[col];
       }
     }
     const std::size_t base = static_cast<std::size_t>(row) * cols;

@@ -34,13 +34,20 @@ void NormalEstimator::estimate(const RangeImage& image,
         if (ok[k]) d[k] = image.xyz[q] - centre;
       }
       // Area-weighted mean of the pair normals: the raw cross products (each turned toward the
-      // sensor) are summed and normalised once, so one square root per pixel instead of four.
-      Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-      for (int k = 0; k < 4; ++k) {
-        const int k2 = (k + 1) & 3;
-        if (!ok[k] || !ok[k2]) continue;
-        const Eigen::Vector3f n = d[k].cross(d[k2]);
-        sum += n.dot(centre) > 0.0F ? -n : n;
+      // sensor) are summed and normalised once. With all four neighbours (the common case) and
+      // no fold, the four pair products sum to cross(right - left, up - down): one product.
+      Eigen::Vector3f sum;
+      if (ok[0] && ok[1] && ok[2] && ok[3]) {
+        sum = (d[0] - d[2]).cross(d[1] - d[3]);
+        if (sum.dot(centre) > 0.0F) sum = -sum;
+      } else {
+        sum.setZero();
+        for (int k = 0; k < 4; ++k) {
+          const int k2 = (k + 1) & 3;
+          if (!ok[k] || !ok[k2]) continue;
+          const Eigen::Vector3f n = d[k].cross(d[k2]);
+          sum += n.dot(centre) > 0.0F ? -n : n;
+        }
       }
       const float len = sum.norm();
       if (len > 0.0F) normals[p] = sum / len;
