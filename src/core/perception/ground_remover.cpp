@@ -106,26 +106,28 @@ void GroundRemover::smooth_columns(int rows, int cols) {
   const int h = half_window_;
   const float spread = static_cast<float>(2.0 * options_.max_angle_step_deg * kDegToRad);
   for (int row = 0; row < rows; ++row) {
+    const float* __restrict centre = raw_.data() + static_cast<std::size_t>(row) * cols;
+    float* __restrict out = smoothed_.data() + static_cast<std::size_t>(row) * cols;
+    if (row < h || row + h >= rows) {
+      std::copy(centre, centre + cols, out);
+      continue;
+    }
+    // Branch-free over a whole row (vectorisable): a NaN anywhere in the window makes the sum
+    // NaN, and then the raw value is kept. Only over a window of one surface (spread below the
+    // limit): across the floor-wall corner the wall's 90 deg would leak into the floor pixels
+    // next to it (and the floor into the wall's foot).
     for (int col = 0; col < cols; ++col) {
-      const int p = row * cols + col;
-      float value = raw_[p];
-      if (!std::isnan(value) && row >= h && row + h < rows) {
-        // Only over a window of one surface: across the floor-wall corner the wall's 90 deg
-        // would leak into the floor pixels next to it (and the floor into the wall's foot).
-        float sum = 0.0F;
-        float lo = value;
-        float hi = value;
-        bool complete = true;
-        for (int k = -h; k <= h && complete; ++k) {
-          const float v = raw_[p + k * cols];
-          complete = !std::isnan(v);
-          sum += coefficients_[k + h] * v;
-          lo = std::min(lo, v);
-          hi = std::max(hi, v);
-        }
-        if (complete && hi - lo <= spread) value = std::max(0.0F, sum);
+      float sum = 0.0F;
+      float lo = centre[col];
+      float hi = centre[col];
+      for (int k = -h; k <= h; ++k) {
+        const float v = centre[col + k * cols];
+        sum += coefficients_[k + h] * v;
+        lo = v < lo ? v : lo;
+        hi = v > hi ? v : hi;
       }
-      smoothed_[p] = value;
+      const bool use = sum == sum && hi - lo <= spread;  // sum == sum: no NaN in the window
+      out[col] = use ? (sum > 0.0F ? sum : 0.0F) : centre[col];
     }
   }
 }
