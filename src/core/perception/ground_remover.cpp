@@ -24,6 +24,25 @@ void savitzky_golay(int window, float* out, int& half) {
   half = n / 2;
 }
 
+// One row of the column-wise Savitzky-Golay pass (a function with restrict pointers, which GCC
+// vectorises). `centre` points at the row; rows above and below are `cols` apart.
+[[gnu::noinline]] void smooth_row(float* __restrict out, const float* __restrict centre, int cols,
+                                  const float* __restrict coefficients, int h, float spread) {
+  for (int col = 0; col < cols; ++col) {
+    float sum = 0.0F;
+    float lo = centre[col];
+    float hi = centre[col];
+    for (int k = -h; k <= h; ++k) {
+      const float v = centre[col + k * cols];
+      sum += coefficients[k + h] * v;
+      lo = v < lo ? v : lo;
+      hi = v > hi ? v : hi;
+    }
+    const bool use = sum == sum && hi - lo <= spread;  // sum == sum: no NaN in the window
+    out[col] = use ? (sum > 0.0F ? sum : 0.0F) : centre[col];
+  }
+}
+
 }  // namespace
 
 GroundRemover::GroundRemover(const ProjectionOptions& projection, const GroundOptions& options)
@@ -116,19 +135,7 @@ void GroundRemover::smooth_columns(int rows, int cols) {
     // NaN, and then the raw value is kept. Only over a window of one surface (spread below the
     // limit): across the floor-wall corner the wall's 90 deg would leak into the floor pixels
     // next to it (and the floor into the wall's foot).
-    for (int col = 0; col < cols; ++col) {
-      float sum = 0.0F;
-      float lo = centre[col];
-      float hi = centre[col];
-      for (int k = -h; k <= h; ++k) {
-        const float v = centre[col + k * cols];
-        sum += coefficients_[k + h] * v;
-        lo = v < lo ? v : lo;
-        hi = v > hi ? v : hi;
-      }
-      const bool use = sum == sum && hi - lo <= spread;  // sum == sum: no NaN in the window
-      out[col] = use ? (sum > 0.0F ? sum : 0.0F) : centre[col];
-    }
+    smooth_row(out, centre, cols, coefficients_, h, spread);
   }
 }
 

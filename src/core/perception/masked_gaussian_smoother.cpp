@@ -4,6 +4,23 @@
 #include "sightline/perception/image_filters.hpp"
 
 namespace sightline::perception {
+namespace {
+
+// Row kernels as separate functions with restrict pointers: GCC vectorises these, but not the
+// same loops written inline over three channels.
+[[gnu::noinline]] void scaled(float* __restrict out, const float* __restrict a, float w, int n) {
+  for (int i = 0; i < n; ++i) out[i] = w * a[i];
+}
+[[gnu::noinline]] void add_scaled(float* __restrict out, const float* __restrict a, float w,
+                                  int n) {
+  for (int i = 0; i < n; ++i) out[i] += w * a[i];
+}
+[[gnu::noinline]] void add_scaled_pair(float* __restrict out, const float* __restrict a,
+                                       const float* __restrict b, float w, int n) {
+  for (int i = 0; i < n; ++i) out[i] += w * (a[i] + b[i]);
+}
+
+}  // namespace
 
 MaskedGaussianSmoother::MaskedGaussianSmoother(const ProjectionOptions& projection,
                                                const SmoothOptions& options)
@@ -57,24 +74,13 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
     float* __restrict out_r = rs + base;
     float* __restrict out_i = is + base;
     float* __restrict out_m = row_m_.data();
-    for (int col = 0; col < cols; ++col) {
-      out_r[col] = weights_[0] * pad_r[col + r];
-      out_i[col] = weights_[0] * pad_i[col + r];
-      out_m[col] = weights_[0] * pad_m[col + r];
-    }
+    scaled(out_r, pad_r + r, weights_[0], cols);
+    scaled(out_i, pad_i + r, weights_[0], cols);
+    scaled(out_m, pad_m + r, weights_[0], cols);
     for (int k = 1; k <= r; ++k) {
-      const float w = weights_[k];
-      const float* __restrict ar = pad_r + r - k;
-      const float* __restrict br = pad_r + r + k;
-      const float* __restrict ai = pad_i + r - k;
-      const float* __restrict bi = pad_i + r + k;
-      const float* __restrict am = pad_m + r - k;
-      const float* __restrict bm = pad_m + r + k;
-      for (int col = 0; col < cols; ++col) {
-        out_r[col] += w * (ar[col] + br[col]);
-        out_i[col] += w * (ai[col] + bi[col]);
-        out_m[col] += w * (am[col] + bm[col]);
-      }
+      add_scaled_pair(out_r, pad_r + r - k, pad_r + r + k, weights_[k], cols);
+      add_scaled_pair(out_i, pad_i + r - k, pad_i + r + k, weights_[k], cols);
+      add_scaled_pair(out_m, pad_m + r - k, pad_m + r + k, weights_[k], cols);
     }
     std::copy(out_m, out_m + cols, mask + base);  // the mask row is no longer needed
   }
@@ -90,14 +96,10 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
       const int q = row + k;
       if (q < 0 || q >= rows) continue;
       const float w = weights_[k < 0 ? -k : k];
-      const float* __restrict in_r = rs + static_cast<std::size_t>(q) * cols;
-      const float* __restrict in_i = is + static_cast<std::size_t>(q) * cols;
-      const float* __restrict in_m = mask + static_cast<std::size_t>(q) * cols;
-      for (int col = 0; col < cols; ++col) {
-        acc_r[col] += w * in_r[col];
-        acc_i[col] += w * in_i[col];
-        acc_m[col] += w * in_m[col];
-      }
+      const std::size_t offset = static_cast<std::size_t>(q) * cols;
+      add_scaled(acc_r, rs + offset, w, cols);
+      add_scaled(acc_i, is + offset, w, cols);
+      add_scaled(acc_m, mask + offset, w, cols);
     }
     const std::size_t base = static_cast<std::size_t>(row) * cols;
     for (int col = 0; col < cols; ++col) {
