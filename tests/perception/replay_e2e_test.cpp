@@ -3,6 +3,7 @@
 // oriented box, as the evaluation does). Also checks the output files' fixed keys, the PNG
 // images, and that `depth` mode passes more clusters that are no object than `full` does.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -57,7 +58,10 @@ const json* match(const json& centre, const json& truth) {
 class ReplayEndToEnd : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = fs::temp_directory_path() / "sightline_perception_replay_e2e";
+    // Per process: CTest runs each test of this suite as its own process, possibly in parallel
+    // (and other build trees run the same test), so a shared folder would race.
+    dir_ = fs::temp_directory_path() /
+           ("sightline_perception_replay_e2e_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     ASSERT_EQ(run(bin() + " simulate --scene mine --seed 2 --duration 12 --out " + sim()), 0);
   }
