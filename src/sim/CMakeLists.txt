@@ -13,3 +13,6 @@ sightline_library(sightline_sim
     vlp16_encoder.cpp
     lidar_simulator.cpp
   PUBLIC_DEPS sightline::sightline_velodyne Eigen3::Eigen)
+# Ray casting tens of millions of rays through unoptimised Eigen makes Debug/ASan runs crawl;
+# -O1 (what the AddressSanitizer documentation recommends) keeps every check and is 10x faster.
+target_compile_options(sightline_sim PRIVATE $<$<CONFIG:Debug>:-O1>)

@@ -26,3 +26,7 @@ if(NOT SIGHTLINE_CORE_ONLY AND TARGET sightline)
     LIBS sightline::sightline_eval)  # for nlohmann_json
   add_dependencies(sim_mission_e2e_test sightline)
 endif()
+# As for sightline_sim: the brute-force reference loops are unbearably slow without -O1 under ASan.
+foreach(t sim_ray_caster_test sim_encoder_test sim_scene_test sim_mission_test)
+  target_compile_options(${t} PRIVATE $<$<CONFIG:Debug>:-O1>)
+endforeach()

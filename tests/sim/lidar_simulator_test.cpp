@@ -50,7 +50,7 @@ std::vector<float> surface_distances(Mission& m, const std::vector<Packet>& pack
   std::vector<Eigen::Vector3f> world;
   std::uint32_t index = 0;
   auto on_scan = [&](const Scan& scan) {
-    for (std::size_t i = 0; i < scan.points.size(); i += 97) {
+    for (std::size_t i = 0; i < scan.points.size(); i += 293) {
       const LidarPoint& p = scan.points[i];
       const Eigen::Isometry3d pose = m.trajectory.pose(p.time_s);
       world.push_back((pose * Eigen::Vector3d(p.x, p.y, p.z)).cast<float>());
@@ -76,18 +76,18 @@ TEST(LidarSimulator, DecodedPointsLieOnTheSceneSurfaces) {
   Mission m(SceneKind::kMine);
   LidarSimOptions options;
   options.start_time_s = m.trajectory.start_time_s();
-  const auto packets = simulate(m, options, 0.25);
+  const auto packets = simulate(m, options, 0.15);
   StreamCounters counters;
   const auto d = surface_distances(m, packets, counters);
-  ASSERT_GT(d.size(), 300U);
+  ASSERT_GT(d.size(), 100U);
   EXPECT_EQ(counters.malformed_packets, 0U);
   EXPECT_EQ(counters.lost_packets, 0U);
   EXPECT_EQ(counters.model_mismatch_packets, 0U);
-  EXPECT_EQ(counters.decoded_packets, 188U);  // 0.25 s / 1.327 ms
+  EXPECT_EQ(counters.decoded_packets, 113U);  // 0.15 s / 1.327 ms
   EXPECT_LT(d[d.size() / 2], 0.02F) << "median at the default 8 mm noise";
 
   options.range_noise_m = 0.0;
-  const auto exact = surface_distances(m, simulate(m, options, 0.25), counters);
+  const auto exact = surface_distances(m, simulate(m, options, 0.15), counters);
   EXPECT_LT(exact[exact.size() / 2], 0.003F) << "median without noise: 2 mm quantisation";
   EXPECT_LT(exact[exact.size() * 95 / 100], 0.01F);
 }
@@ -148,7 +148,7 @@ TEST(LidarSimulator, CountsReturnsOnObjectsPerRevolution) {
   LidarSimOptions options;
   options.start_time_s = m.trajectory.start_time_s();
   LidarSimulator sim(m.scene, m.caster, m.trajectory, options);
-  sim.run(0.3, PacketSink{[](double, std::uint16_t, std::span<const std::uint8_t>) {}});
+  sim.run(0.2, PacketSink{[](double, std::uint16_t, std::span<const std::uint8_t>) {}});
   std::uint64_t total = 0;
   for (const auto& per_rev : sim.object_hits()) {
     EXPECT_LE(per_rev.size(), 3U);

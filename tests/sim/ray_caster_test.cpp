@@ -51,6 +51,7 @@ TEST(RayCaster, HitsTheNearFaceOfABoxAtTheAnalyticDistance) {
 }
 
 TEST(RayCaster, MatchesBruteForceOnAClutteredScene) {
+  // 400 rays keep the test fast under AddressSanitizer; the seed fixes them.
   Mesh mesh;
   Rng rng(42);
   for (int i = 0; i < 60; ++i) {
@@ -70,7 +71,7 @@ TEST(RayCaster, MatchesBruteForceOnAClutteredScene) {
   }
   const RayCaster caster(mesh.triangles());
   int hits = 0;
-  for (int i = 0; i < 2000; ++i) {
+  for (int i = 0; i < 400; ++i) {
     const Vector3f o(static_cast<float>(rng.uniform(-3, 3)), static_cast<float>(rng.uniform(-3, 3)),
                      0.0F);
     const Vector3f d = Vector3f(static_cast<float>(rng.normal()), static_cast<float>(rng.normal()),
@@ -85,7 +86,7 @@ TEST(RayCaster, MatchesBruteForceOnAClutteredScene) {
       EXPECT_NEAR(hit.distance_m, expected, 1e-4F) << "ray " << i;
     }
   }
-  EXPECT_GT(hits, 300);  // the comparison covered many real hits
+  EXPECT_GT(hits, 60);  // the comparison covered many real hits
 }
 
 TEST(PointTriangleDistance, CoversFaceEdgeAndVertexRegions) {

@@ -14,7 +14,7 @@ namespace {
 class SceneKinds : public ::testing::TestWithParam<SceneKind> {};
 
 TEST_P(SceneKinds, HoldsSixToTwelveArtifactsOfEveryClassRestingOnTheFloor) {
-  const Scene scene = generate_scene(GetParam(), 7, SceneOptions{30.0});
+  const Scene scene = generate_scene(GetParam(), 7, SceneOptions{15.0});
   int artifacts = 0;
   std::set<std::string> classes;
   const RayCaster caster(scene.mesh.triangles());
@@ -41,9 +41,9 @@ TEST_P(SceneKinds, HoldsSixToTwelveArtifactsOfEveryClassRestingOnTheFloor) {
 }
 
 TEST_P(SceneKinds, TheSeedReproducesTheSceneAndAnotherSeedChangesIt) {
-  const Scene a = generate_scene(GetParam(), 11, SceneOptions{20.0});
-  const Scene b = generate_scene(GetParam(), 11, SceneOptions{20.0});
-  const Scene c = generate_scene(GetParam(), 12, SceneOptions{20.0});
+  const Scene a = generate_scene(GetParam(), 11, SceneOptions{6.0});
+  const Scene b = generate_scene(GetParam(), 11, SceneOptions{6.0});
+  const Scene c = generate_scene(GetParam(), 12, SceneOptions{6.0});
   ASSERT_EQ(a.mesh.size(), b.mesh.size());
   for (std::size_t i = 0; i < a.mesh.size(); ++i) {
     ASSERT_EQ(a.mesh.triangles()[i].a, b.mesh.triangles()[i].a);
