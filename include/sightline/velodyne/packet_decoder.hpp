@@ -93,6 +93,8 @@ class PacketDecoder {
   void start_firings(int azimuth_cdeg, int step_cdeg, double block_time_s,
                      DecodedPacket& out) const;
   void decode_single(const std::uint8_t* bytes, DecodedPacket& out) const;
+  template <int kSequences, int kLasers>
+  void decode_single_as(const std::uint8_t* bytes, DecodedPacket& out) const;
   void decode_dual(const std::uint8_t* bytes, DecodedPacket& out) const;
   struct CosSin {
     float cos = 1.0F;

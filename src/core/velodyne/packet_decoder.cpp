@@ -216,10 +216,18 @@ void PacketDecoder::start_firings(int azimuth_cdeg, int step_cdeg, double block_
 }
 
 void PacketDecoder::decode_single(const std::uint8_t* bytes, DecodedPacket& out) const {
+  // Trip counts known at compile time let the compiler keep the block frame in registers.
+  if (timing_.sequences_per_block == 2 && timing_.lasers_per_sequence == 16) {
+    decode_single_as<2, 16>(bytes, out);
+  } else {
+    decode_single_as<1, 32>(bytes, out);
+  }
+}
+
+template <int kSequences, int kLasers>
+void PacketDecoder::decode_single_as(const std::uint8_t* bytes, DecodedPacket& out) const {
   const ReturnType type =
       out.header.return_mode == ReturnMode::kLast ? ReturnType::kLast : ReturnType::kStrongest;
-  const int sequences = timing_.sequences_per_block;
-  const int lasers = timing_.lasers_per_sequence;
   std::array<std::uint32_t, kMaxFiringsPerPacket> masks{};
   PointSink sink{out.points.data(),   0, masks.data(), min_distance_, max_distance_,
                  distance_resolution_};
@@ -232,11 +240,11 @@ void PacketDecoder::decode_single(const std::uint8_t* bytes, DecodedPacket& out)
     const BlockFrame frame =
         block_frame(azimuth, step, out.time_s + b * block_duration_s_, out.firing_count);
     start_firings(azimuth, step, frame.time_s, out);
-    for (int s = 0; s < sequences; ++s) {
-      const int first = s * lasers;
+    for (int s = 0; s < kSequences; ++s) {
       out.firings[frame.first_firing + s].first_point = static_cast<std::uint16_t>(sink.count);
       std::uint32_t mask = 0;
-      for (int c = first; c < first + lasers; ++c) {
+      for (int l = 0; l < kLasers; ++l) {
+        const int c = s * kLasers + l;
         mask |= emit_point(channels + c * kChannelSize, channels_[c], frame, type, sink);
       }
       masks[frame.first_firing + s] = mask;
