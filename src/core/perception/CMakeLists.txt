@@ -16,3 +16,8 @@ sightline_library(sightline_perception
     frame_pipeline.cpp
     synthetic_tunnel.cpp
   PUBLIC_DEPS Eigen3::Eigen sightline::sightline_velodyne)
+# The frame stages run over 216k pixels and ~290k points: unoptimised (Debug, ASan) they make the
+# test suite slow, so Debug builds still optimise lightly (debug info and sanitizers unchanged).
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  target_compile_options(sightline_perception PRIVATE -O1)
+endif()
