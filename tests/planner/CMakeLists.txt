@@ -5,5 +5,9 @@ sightline_test(waypoint_planner_test SOURCES waypoint_planner_test.cpp
   LIBS sightline::sightline_planner)
 sightline_test(planner_allocation_test SOURCES planner_allocation_test.cpp
   LIBS sightline::sightline_planner)
+# Drives the simulated head over a pty: needs the tools and drivers.
+if(SIGHTLINE_CORE_ONLY)
+  return()
+endif()
 sightline_test(planner_head_test SOURCES planner_head_test.cpp
   LIBS sightline::sightline_planner sightline::sightline_ptz_sim sightline::sightline_ptz_drivers)

@@ -2,6 +2,11 @@ sightline_test(visca_codec_test SOURCES visca_codec_test.cpp visca_stream_test.c
   LIBS sightline::sightline_ptz)
 sightline_test(pelco_codec_test SOURCES pelco_codec_test.cpp LIBS sightline::sightline_ptz)
 sightline_test(head_model_test SOURCES head_model_test.cpp LIBS sightline::sightline_ptz)
+# The simulated head, serial and IP links and head profiles are tools, drivers and config: not
+# part of a core-only (cross) build.
+if(SIGHTLINE_CORE_ONLY)
+  return()
+endif()
 sightline_test(simulated_head_test SOURCES simulated_head_test.cpp LIBS sightline::sightline_ptz_sim)
 sightline_test(serial_head_test SOURCES serial_head_test.cpp
   LIBS sightline::sightline_ptz_sim sightline::sightline_ptz_drivers)
