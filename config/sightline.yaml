@@ -57,6 +57,13 @@ odometry_udp:
   allowed_source: ""           # only accept poses from this address ("" = any)
   replay_lookahead_s: 1.0      # replay: poses are released this far ahead of the packet clock [s]
 
+head:
+  enabled: true                # drive the PTZ head (false: no PTZ thread, head reported disabled)
+  profile: heads/sony_evi_d70.yaml   # head profile (config/heads/*.yaml), relative to this file
+  device: /dev/ttyPTZ          # serial device or udev symlink ("" = the profile's link.device);
+                               # absent at start-up: the daemon runs on and reconnects with backoff
+  baud: 0                      # 0 = the profile's link.baud; else 1200..115200
+
 # --- perception: accumulation to object proposals (docs/perception.md); the paper's Table 1 ---
 perception:
   accumulation:

@@ -7,6 +7,7 @@ sightline_library(sightline_config
     sightline_config.cpp
     daemon_config.cpp
     perception_config.cpp
+    daemon_head_config.cpp
   PUBLIC_DEPS sightline::sightline_velodyne yaml-cpp)
 
 # PTZ head profiles (config/heads/*.yaml).

@@ -9,6 +9,7 @@ SightlineConfig parse_config(Section root) {
   c.sensor = parse_sensor_config(root.child("sensor"));
   c.daemon = parse_daemon_config(root);
   c.perception = parse_perception_config(root.child("perception"));
+  c.head = parse_daemon_head_config(root.child("head"));
   root.finish();
   return c;
 }
@@ -16,6 +17,7 @@ SightlineConfig parse_config(Section root) {
 SightlineConfig load_config(const std::string& file) {
   SightlineConfig c = parse_config(Section::load_file(file));
   c.source = file;
+  c.head.profile = resolve_head_profile(c.head.profile, file);
   return c;
 }
 

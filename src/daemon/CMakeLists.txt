@@ -33,6 +33,7 @@ sightline_library(sightline_daemon_app
     daemon_app.cpp
     effective_config.cpp
     perception_stage.cpp
+    ptz_stage.cpp
   PUBLIC_DEPS
     sightline::sightline_daemon_runtime
     sightline::sightline_velodyne
@@ -40,6 +41,9 @@ sightline_library(sightline_daemon_app
     sightline::sightline_config
     sightline::sightline_pcap
     sightline::sightline_udp
+    sightline::sightline_planner
+    sightline::sightline_ptz_drivers
+    sightline::sightline_head_config
     spdlog::spdlog)
 
 add_executable(sightlined main.cpp)

@@ -4,6 +4,7 @@
 #include <spdlog/spdlog.h>
 
 #include <chrono>
+#include <filesystem>
 #include <memory>
 #include <thread>
 
@@ -12,6 +13,7 @@
 #include "sightline/daemon/output_writer.hpp"
 #include "sightline/daemon/packet_sources.hpp"
 #include "sightline/daemon/perception_stage.hpp"
+#include "sightline/daemon/ptz_stage.hpp"
 #include "sightline/daemon/realtime_loop.hpp"
 #include "sightline/daemon/replay_odometry.hpp"
 #include "sightline/daemon/rt_setup.hpp"
@@ -48,11 +50,16 @@ struct Runtime {
   explicit Runtime(const config::DaemonConfig& d)
       : packets(d.threads.packet_queue),
         poses(d.threads.pose_queue),
-        outputs(d.threads.output_queue) {}
+        outputs(d.threads.output_queue),
+        proposals(d.threads.output_queue),
+        settled(64) {}
   RunState run_state;
   DropOldestQueue<PacketSlot> packets;
   DropOldestQueue<PoseSample> poses;
   DropOldestQueue<OutputRecord> outputs;
+  DropOldestQueue<ProposalRecord> proposals;  // loop -> PTZ thread
+  DropOldestQueue<HeadSettledEvent> settled;  // PTZ -> detector thread (a later issue)
+  PtzShared ptz;
   LatestPose latest_pose;
   LoopShared loop;
   ReceiverCounters receiver;
@@ -122,10 +129,29 @@ int run_daemon(const DaemonOptions& options) {
     statsd = std::make_unique<StatsdSender>(hp.host, hp.port);
   }
 
-  // Perception runs inside the loop through the FrameStage seam. The PTZ thread (planner +
-  // head driver) is not wired yet: the head is reported unavailable (docs/daemon.md).
+  // Perception runs inside the loop through the FrameStage seam; the tee copies each proposal
+  // into the PTZ thread's queue (planner + head driver, ptz_stage.hpp).
   auto perception_stage = std::make_unique<PerceptionStage>(cfg.perception);
-  FrameStage* stage = perception_stage.get();
+  ProposalTee proposal_tee(*perception_stage, rt->proposals);
+  FrameStage* stage = &proposal_tee;
+  std::unique_ptr<PtzStage> ptz;
+  const bool head_profile_found =
+      cfg.head.profile_given || std::filesystem::exists(cfg.head.profile);
+  if (cfg.head.enabled && !head_profile_found) {
+    spdlog::error("PTZ head: default profile {} not found; set head.profile (head unavailable)",
+                  cfg.head.profile);
+    rt->ptz.state.store(PtzState::kUnavailable);
+  }
+  if (cfg.head.enabled && head_profile_found) {
+    PtzStageOptions po;
+    po.head = config::load_head_config(cfg.head.profile);
+    if (!cfg.head.device.empty()) po.head.link.device = cfg.head.device;
+    if (cfg.head.baud != 0) po.head.link.baud = cfg.head.baud;
+    po.out_folder = d.outputs.folder;
+    po.max_file_bytes = d.outputs.max_file_bytes;
+    po.keep_files = d.outputs.keep_files;
+    ptz = std::make_unique<PtzStage>(po, rt->proposals, rt->settled, rt->latest_pose, rt->ptz);
+  }
   spdlog::info("perception: {:.1f} MiB preallocated for the frame pipeline",
                static_cast<double>(perception_stage->memory_bytes()) / (1024.0 * 1024.0));
   LoopOptions loop_options;
@@ -137,11 +163,11 @@ int run_daemon(const DaemonOptions& options) {
   HealthReport health(HealthSources{rt->loop, rt->receiver, rt->packets, rt->poses, rt->outputs,
                                     rt->latest_pose,
                                     odometry_udp ? &odometry_udp->counters() : nullptr,
-                                    &writer.counters(), stage != nullptr, false});
+                                    &writer.counters(), stage != nullptr, &rt->ptz});
   spdlog::info("sightlined: {} input{}, outputs in {}, metrics {}", source->kind(),
                replay ? " " + options.replay_pcap : "", d.outputs.folder,
                statsd ? d.metrics.target : "off");
-  spdlog::warn("PTZ head: not wired in this build (reported unavailable)");
+  if (!ptz) spdlog::warn("PTZ head: disabled in the configuration (head.enabled: false)");
 
   const std::uint32_t prefault_kib = d.threads.prefault_stack_kib;
   RunState& run_state = rt->run_state;
@@ -171,6 +197,10 @@ int run_daemon(const DaemonOptions& options) {
   std::thread output_thread([&] {
     enter_thread("sl-output", d.threads.output, 0);
     writer.run(rt->outputs, rt->loop.finished);
+  });
+  std::thread ptz_thread([&] {
+    enter_thread("sl-ptz", d.threads.ptz, prefault_kib);
+    if (ptz) ptz->run(run_state);
   });
   std::atomic<bool> outputs_done{false};
   std::thread metrics_thread([&] {
@@ -253,6 +283,7 @@ int run_daemon(const DaemonOptions& options) {
   receiver_thread.join();
   odometry_thread.join();
   loop_thread.join();
+  ptz_thread.join();
   output_thread.join();
   outputs_done.store(true, std::memory_order_release);
   metrics_thread.join();

@@ -51,6 +51,9 @@ void print_effective_config(const config::SightlineConfig& c) {
              u.bind_address, u.port);
   fmt::print("  allowed_source: \"{}\"\n  replay_lookahead_s: {}\n", u.allowed_source,
              u.replay_lookahead_s);
+  const auto& h = c.head;
+  fmt::print("head:\n  enabled: {}\n  profile: {}\n  device: \"{}\"\n  baud: {}\n", h.enabled,
+             h.profile, h.device, h.baud);
 }
 
 }  // namespace sightline::daemon

@@ -5,6 +5,8 @@
 
 #include <cstdio>
 
+#include "sightline/daemon/ptz_stage.hpp"
+
 namespace sightline::daemon {
 
 std::uint64_t resident_bytes() {
@@ -94,12 +96,30 @@ void HealthReport::add_metrics(StatsdBatcher& b) {
       b.gauge("frame.latency_ms", lat->total_p99_ms, "stage:total,quantile:p99");
     }
   }
-  // No PTZ thread is wired in this build: the head is reported unavailable, never faked.
-  b.gauge("ptz.available", s_.ptz_wired ? 1.0 : 0.0);
+  // The head counts as available only while its driver is connected and answering.
+  const PtzState ptz_state = s_.ptz ? s_.ptz->state.load() : PtzState::kDisabled;
+  const bool ptz_up = ptz_state == PtzState::kIdle || ptz_state == PtzState::kMoving;
+  b.gauge("ptz.available", ptz_up ? 1.0 : 0.0,
+          std::string("state:") + ptz_state_name(ptz_state));
+  if (s_.ptz != nullptr) {
+    counter(b, "ptz.moves", s_.ptz->moves.load(), last_ptz_moves_);
+    counter(b, "ptz.errors", s_.ptz->errors.load(), last_ptz_errors_);
+    counter(b, "ptz.reconnects", s_.ptz->reconnects.load(), last_ptz_reconnects_);
+    b.gauge("ptz.waypoints_pending", static_cast<double>(s_.ptz->pending.load()));
+    b.gauge("ptz.observed_voxels", static_cast<double>(s_.ptz->voxels.load()));
+  }
   if (s_.outputs != nullptr) {
     b.gauge("outputs.write_errors", static_cast<double>(s_.outputs->write_errors.load()));
   }
   b.gauge("process.rss_bytes", static_cast<double>(resident_bytes()));
+}
+
+std::string HealthReport::ptz_summary() const {
+  if (s_.ptz == nullptr) return "disabled";
+  const PtzState st = s_.ptz->state.load();
+  return fmt::format("{} ({} moves, {} arrived, {} errors, {} reconnects)", ptz_state_name(st),
+                     s_.ptz->moves.load(), s_.ptz->arrived.load(), s_.ptz->errors.load(),
+                     s_.ptz->reconnects.load());
 }
 
 std::string HealthReport::status_line() const {
@@ -116,7 +136,7 @@ std::string HealthReport::status_line() const {
       receiving ? "running" : "waiting for VLP-16",
       s_.receiver.datagrams.load(std::memory_order_relaxed), pq.drops(), stream.malformed_packets,
       stream.lost_packets, stream.scans, s_.loop.frames.load(), s_.loop.proposals.load(), odo,
-      s_.perception_wired ? "on" : "not wired", s_.ptz_wired ? "on" : "unavailable (not wired)");
+      s_.perception_wired ? "on" : "not wired", ptz_summary());
 }
 
 }  // namespace sightline::daemon

@@ -160,8 +160,8 @@ TEST_F(SightlinedReplay, NotifiesReadySendsMetricsWritesOutputsAndExitsCleanlyOn
   EXPECT_TRUE(fs::exists(out / "proposals.jsonl"));
   EXPECT_TRUE(fs::exists(out / "frames.jsonl"));
   // Perception is wired; the capture (0.11 s) is shorter than one 2 Hz frame period, and the PTZ
-  // head is not wired: both are said, not faked.
-  EXPECT_NE(log_text().find("perception on, PTZ unavailable (not wired)"), std::string::npos)
+  // head is absent (no profile next to this config, no device): both are said, not faked.
+  EXPECT_NE(log_text().find("perception on, PTZ unavailable (0 moves"), std::string::npos)
       << log_text();
 }
 

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "sightline/config/daemon_config.hpp"
+#include "sightline/config/daemon_head_config.hpp"
 #include "sightline/config/sensor_config.hpp"
 #include "sightline/perception/perception_options.hpp"
 
@@ -14,6 +15,7 @@ struct SightlineConfig {
   SensorConfig sensor;
   DaemonConfig daemon;                       // threads, outputs, metrics, odometry_udp
   perception::PerceptionOptions perception;  // perception: (src/config/perception_config.cpp)
+  DaemonHeadConfig head;                     // head: (src/config/daemon_head_config.cpp)
 };
 
 // Throws ConfigError naming file, line and key for any invalid or unknown key.

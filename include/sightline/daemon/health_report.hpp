@@ -15,6 +15,8 @@
 
 namespace sightline::daemon {
 
+struct PtzShared;  // ptz_stage.hpp
+
 struct HealthSources {
   const LoopShared& loop;
   const ReceiverCounters& receiver;
@@ -25,7 +27,7 @@ struct HealthSources {
   const OdometryCounters* odometry_udp;  // null in replay
   const OutputCounters* outputs;         // null until the writer exists
   bool perception_wired = false;
-  bool ptz_wired = false;
+  const PtzShared* ptz = nullptr;  // null: no PTZ thread (head.enabled: false)
 };
 
 class HealthReport {
@@ -37,6 +39,7 @@ class HealthReport {
   void add_metrics(StatsdBatcher& batch);
   // e.g. "running: 84 pkts (0 dropped), 1 scans, 0 frames, odometry 0.1 s old, PTZ not wired"
   std::string status_line() const;
+  std::string ptz_summary() const;  // "idle (3 moves, 3 arrived, 0 errors, 0 reconnects)"
 
  private:
   void counter(StatsdBatcher& b, const char* name, std::uint64_t total, std::uint64_t& last,
@@ -49,6 +52,7 @@ class HealthReport {
   std::uint64_t last_scans_ = 0, last_frames_ = 0, last_proposals_ = 0, last_overruns_ = 0;
   std::uint64_t last_pose_ = 0, last_pose_drop_ = 0, last_out_drop_ = 0, last_odom_bad_ = 0;
   std::uint64_t last_no_pose_ = 0;
+  std::uint64_t last_ptz_moves_ = 0, last_ptz_errors_ = 0, last_ptz_reconnects_ = 0;
   std::uint64_t scans_for_rate_ = 0, frames_for_rate_ = 0;
 };
 
