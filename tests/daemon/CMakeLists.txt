@@ -29,3 +29,12 @@ sightline_test(realtime_loop_allocation_test
 sightline_test(top_command_test
   SOURCES top_command_test.cpp)
 add_dependencies(top_command_test sightline)
+
+# sightlined with its PTZ thread on a simulated head (pty) and with the head absent.
+if(TARGET sightline)
+  find_package(nlohmann_json 3 REQUIRED)
+  sightline_test(sightlined_ptz_test
+    SOURCES sightlined_ptz_test.cpp
+    LIBS sightline::sightline_ptz_sim sightline::sightline_head_config nlohmann_json::nlohmann_json)
+  add_dependencies(sightlined_ptz_test sightlined sightline)
+endif()
