@@ -5,6 +5,9 @@ include(GoogleTest)
 set(SIGHTLINE_REAL_DATA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/real" CACHE PATH
     "Folder holding the real Velodyne captures used as fixtures")
 
+# Linked into a test binary, it counts every allocation (tests/support/allocation_counter.hpp).
+set(SIGHTLINE_ALLOCATION_COUNTER ${CMAKE_CURRENT_SOURCE_DIR}/support/allocation_counter.cpp)
+
 # sightline_test(name SOURCES ... LIBS ...): one GoogleTest executable registered with CTest.
 function(sightline_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS" ${ARGN})
@@ -22,7 +25,6 @@ endfunction()
 
 add_subdirectory(velodyne)
 add_subdirectory(ptz)
-add_subdirectory(planner)
 add_subdirectory(daemon)
 if(NOT SIGHTLINE_CORE_ONLY)
   add_subdirectory(drivers)
@@ -34,3 +36,4 @@ add_subdirectory(sim)
 if(SIGHTLINE_BUILD_BENCHMARKS AND NOT SIGHTLINE_CORE_ONLY)
   add_subdirectory(bench)
 endif()
+add_subdirectory(planner)

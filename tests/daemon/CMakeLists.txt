@@ -23,7 +23,7 @@ sightline_test(sightlined_replay_test
 add_dependencies(sightlined_replay_test sightlined)
 
 sightline_test(realtime_loop_allocation_test
-  SOURCES realtime_loop_allocation_test.cpp
+  SOURCES realtime_loop_allocation_test.cpp ${SIGHTLINE_ALLOCATION_COUNTER}
   LIBS sightline::sightline_daemon_app)
 
 sightline_test(top_command_test

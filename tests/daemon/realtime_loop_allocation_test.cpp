@@ -3,83 +3,12 @@
 // flow through the packet queue, the loop, and the output queue.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
 #include <cstring>
-#include <new>
 
 #include "sightline/daemon/perception_stage.hpp"
 #include "sightline/daemon/realtime_loop.hpp"
+#include "support/allocation_counter.hpp"
 #include "support/real_capture.hpp"
-
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-}
-
-// Every replaceable form is replaced, so that counting covers them all and allocation and
-// deallocation always pair up (std::stable_sort's temporary buffer uses the nothrow form).
-namespace {
-void* counted_malloc(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return std::malloc(size == 0 ? 1 : size);
-}
-void* counted_aligned(std::size_t size, std::align_val_t align) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  const auto a = static_cast<std::size_t>(align);
-  return std::aligned_alloc(a, (size + a - 1) / a * a);
-}
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (void* p = counted_malloc(size)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size) {
-  return operator new(size);
-}
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  return counted_malloc(size);
-}
-void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
-  return counted_malloc(size);
-}
-void* operator new(std::size_t size, std::align_val_t align) {
-  if (void* p = counted_aligned(size, align)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t size, std::align_val_t align) {
-  return operator new(size, align);
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, const std::nothrow_t&) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
-  std::free(p);
-}
 
 namespace sightline::daemon {
 namespace {
@@ -123,9 +52,9 @@ TEST(RealTimeLoopAllocations, SteadyStateCyclesAllocateNothing) {
   };
   feed(0);
   feed(1);
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = test::allocation_count();
   for (int pass = 2; pass <= 30; ++pass) feed(pass);
-  const std::size_t after = g_allocations.load();
+  const std::size_t after = test::allocation_count();
   EXPECT_EQ(after - before, 0U) << "allocations in steady-state real-time loop cycles";
   EXPECT_GE(scans, 25U);
   EXPECT_EQ(packet_q->counters().drops(), 0U);
@@ -195,9 +124,9 @@ TEST(RealTimeLoopAllocations, CyclesWithThePerceptionStageAllocateNothing) {
                         << " no-pose " << stage->rejected_scans() << " poses "
                         << pose_q->counters().pushed;
   const std::size_t frames_before = frames;
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = test::allocation_count();
   for (int pass = 12; pass < 40; ++pass) feed(pass);
-  const std::size_t after = g_allocations.load();
+  const std::size_t after = test::allocation_count();
   EXPECT_EQ(after - before, 0U) << "allocations in real-time loop cycles with perception";
   EXPECT_GE(frames - frames_before, 4U);
   EXPECT_EQ(stage->rejected_poses(), 0U);

@@ -16,7 +16,7 @@ sightline_test(perception_pipeline_test
 # Counts allocations by replacing operator new, which sanitizers also replace.
 if(NOT SIGHTLINE_SANITIZE)
   sightline_test(perception_allocation_test
-    SOURCES allocation_test.cpp
+    SOURCES allocation_test.cpp ${SIGHTLINE_ALLOCATION_COUNTER}
     LIBS sightline::sightline_perception)
 endif()
 if(NOT SIGHTLINE_CORE_ONLY)

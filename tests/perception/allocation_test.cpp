@@ -2,28 +2,9 @@
 // nothing: every global allocation in this binary is counted.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "sightline/perception/frame_pipeline.hpp"
 #include "sightline/perception/synthetic_tunnel.hpp"
-
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "support/allocation_counter.hpp"
 
 namespace sightline::perception {
 namespace {
@@ -39,14 +20,14 @@ TEST(PerceptionAllocations, ScansAndFramesAllocateNothingAfterWarmUp) {
   for (int s = 0; s < 10; ++s) pipeline.add_scan(capture.scans[s], poses);
   pipeline.process_frame();  // warm-up
 
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = test::allocation_count();
   std::size_t admitted = 0;
   std::size_t proposals = 0;
   for (int s = 10; s < 30; ++s) {
     admitted += pipeline.add_scan(capture.scans[s], poses) == Admission::kAdmitted;
     proposals += pipeline.process_frame().proposals.size();
   }
-  const std::size_t during = g_allocations.load() - before;
+  const std::size_t during = test::allocation_count() - before;
   EXPECT_EQ(admitted, 20U);
   EXPECT_GT(proposals, 0U);  // the frames did real work
   EXPECT_EQ(during, 0U);

@@ -3,7 +3,7 @@ sightline_test(observed_voxel_map_test SOURCES observed_voxel_map_test.cpp
 sightline_test(waypoint_queue_test SOURCES waypoint_queue_test.cpp LIBS sightline::sightline_planner)
 sightline_test(waypoint_planner_test SOURCES waypoint_planner_test.cpp
   LIBS sightline::sightline_planner)
-sightline_test(planner_allocation_test SOURCES planner_allocation_test.cpp
+sightline_test(planner_allocation_test SOURCES planner_allocation_test.cpp ${SIGHTLINE_ALLOCATION_COUNTER}
   LIBS sightline::sightline_planner)
 # Drives the simulated head over a pty: needs the tools and drivers.
 if(SIGHTLINE_CORE_ONLY)

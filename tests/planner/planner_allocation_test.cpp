@@ -2,28 +2,9 @@
 // next and mark_observed must not touch the heap. Counted by replacing operator new.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "ptz/test_heads.hpp"
 #include "sightline/planner/waypoint_planner.hpp"
-
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
+#include "support/allocation_counter.hpp"
 
 namespace sightline::planner {
 namespace {
@@ -34,7 +15,7 @@ TEST(PlannerAllocation, PlanNextAndMarkDoNotAllocate) {
   config.queue.capacity = 8;
   WaypointPlanner planner(test::fast_visca_head(), config);
   const auto wall = [](const Eigen::Vector3d&) { return 12.0; };
-  const long before = g_allocations.load();
+  const std::size_t before = test::allocation_count();
   for (int frame = 0; frame < 30; ++frame) {
     for (int i = 0; i < 12; ++i) {
       const double a = i * 0.5;
@@ -46,7 +27,7 @@ TEST(PlannerAllocation, PlanNextAndMarkDoNotAllocate) {
       planner.mark_observed(Eigen::Isometry3d::Identity(), w.pose, wall, frame * 0.1);
     }
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test::allocation_count() - before, 0U);
   EXPECT_GT(planner.map().counters().eviction_passes, 0U);
   EXPECT_GT(planner.counters().planned, 0U);
 }

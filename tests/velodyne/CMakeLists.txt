@@ -10,6 +10,6 @@ sightline_test(velodyne_position_test
 # Counts allocations by replacing operator new, which sanitizers also replace.
 if(NOT SIGHTLINE_SANITIZE)
   sightline_test(velodyne_allocation_test
-    SOURCES allocation_test.cpp
+    SOURCES allocation_test.cpp ${SIGHTLINE_ALLOCATION_COUNTER}
     LIBS sightline::sightline_velodyne)
 endif()

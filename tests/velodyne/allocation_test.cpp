@@ -2,28 +2,9 @@
 // binary is counted.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include "sightline/velodyne/sensor_stream.hpp"
+#include "support/allocation_counter.hpp"
 #include "support/real_capture.hpp"
-
-namespace {
-std::atomic<std::size_t> g_allocations{0};
-}
-
-void* operator new(std::size_t size) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept {
-  std::free(p);
-}
-void operator delete(void* p, std::size_t) noexcept {
-  std::free(p);
-}
 
 namespace sightline {
 namespace {
@@ -53,9 +34,9 @@ TEST(VelodyneAllocations, SteadyStateDecodingAndAssemblyAllocateNothing) {
     }
   };
   feed(0);
-  const std::size_t before = g_allocations.load();
+  const std::size_t before = test::allocation_count();
   for (int pass = 1; pass <= 40; ++pass) feed(pass);
-  const std::size_t after = g_allocations.load();
+  const std::size_t after = test::allocation_count();
   EXPECT_EQ(after - before, 0U) << "allocations during steady-state decoding";
   EXPECT_GE(scans, 30U);
   EXPECT_GT(points, 500'000U);
