@@ -258,7 +258,6 @@ void PtzStage::run(const RunState& run_state) {
   }
   moves_file_->flush();
   if (auto* serial = dynamic_cast<drivers::SerialLink*>(link_.get())) serial->close();
-  shared_.state.store(PtzState::kUnavailable, std::memory_order_relaxed);
   spdlog::info("PTZ head: stopped after {} moves ({} arrived, {} errors, {} reconnects)",
                shared_.moves.load(), shared_.arrived.load(), shared_.errors.load(),
                shared_.reconnects.load());
