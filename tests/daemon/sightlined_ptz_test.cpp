@@ -86,7 +86,7 @@ class SightlinedPtz : public ::testing::Test {
     args.insert(args.end(), extra.begin(), extra.end());
     DaemonProcess daemon(args, {}, dir_ / "sightlined.log");
     if (!daemon.started()) return std::nullopt;
-    return daemon.wait(milliseconds(15000));
+    return daemon.wait(milliseconds(60000));  // an upper bound for slow ASan builds
   }
 
   static inline fs::path sim_dir_;
