@@ -2,6 +2,8 @@
 # the bench command through add_bench_frame_subcommand). Included from src/tools/CMakeLists.txt.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(PNG REQUIRED)
-target_sources(sightline PRIVATE replay_command.cpp image_writer.cpp bench_frame_command.cpp)
+target_sources(sightline PRIVATE replay_command.cpp replay_planner.cpp image_writer.cpp
+                                 bench_frame_command.cpp)
 target_link_libraries(sightline PRIVATE sightline::sightline_perception nlohmann_json::nlohmann_json
-                                        PNG::PNG)
+                                        PNG::PNG sightline::sightline_planner
+                                        sightline::sightline_head_config)

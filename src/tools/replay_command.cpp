@@ -1,7 +1,9 @@
 // `sightline replay --pcap FILE --odom FILE.tum --config FILE.yaml --out DIR
-//  [--segmentation depth|depth+intensity|full] [--images EVERY_N]`
-// Runs the perception pipeline over a capture with its odometry and writes proposals.jsonl,
-// clusters.jsonl, summary.json and (every Nth frame) PNG images of the stages.
+//  [--segmentation depth|depth+intensity|full] [--images EVERY_N] [--head FILE.yaml]`
+// Runs the perception pipeline over a capture with its odometry and writes proposals.jsonl
+// (the proposals the waypoint planner hands to the camera, with pan_deg/tilt_deg/zoom),
+// skipped_proposals.jsonl (the ones it does not, with skip_reason), clusters.jsonl,
+// summary.json and (every Nth frame) PNG images of the stages.
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -15,6 +17,8 @@
 
 #include "commands.hpp"
 #include "image_writer.hpp"
+#include "replay_planner.hpp"
+#include "sightline/config/head_config.hpp"
 #include "sightline/config/sightline_config.hpp"
 #include "sightline/drivers/pcap_reader.hpp"
 #include "sightline/perception/frame_pipeline.hpp"
@@ -34,6 +38,7 @@ struct ReplayArgs {
   std::string out;
   std::string segmentation;  // empty: as configured
   int images_every = 0;      // 0: no images
+  std::string head;          // empty: replay_head_profile() default
 };
 
 // The whole TUM file into a pose buffer sized to hold it. Errors name the file and line.
@@ -106,13 +111,19 @@ void run_replay(const ReplayArgs& args) {
              pipeline->memory_bytes() / 1048576.0, poses->size(), poses->first_time_s(),
              poses->last_time_s(), to_string(options.label.mode));
 
+  const std::string head_file = replay_head_profile(args.head, args.config);
+  const config::HeadConfig head = config::load_head_config(head_file);
+  ReplayPlanner replay_planner(head.model, planner::PlannerConfig{});
+  fmt::print(stderr, "planner: head profile {} ({})\n", head_file, head.name);
+
   std::ofstream proposals_out(args.out + "/proposals.jsonl");
+  std::ofstream skipped_out(args.out + "/skipped_proposals.jsonl");
   std::ofstream clusters_out(args.out + "/clusters.jsonl");
-  if (!proposals_out || !clusters_out)
+  if (!proposals_out || !skipped_out || !clusters_out)
     throw std::runtime_error(args.out + ": cannot write outputs");
 
   StageTimes times;
-  std::uint64_t scans = 0, partial_scans = 0, proposals = 0;
+  std::uint64_t scans = 0, partial_scans = 0, proposals = 0, skipped = 0;
   const auto process = [&] {
     double total = 0.0;
     const FrameResult& frame = pipeline->process_frame([&](Stage stage, auto&& fn) {
@@ -138,8 +149,20 @@ void run_replay(const ReplayArgs& args) {
       j["t"] = p.time_s;
       j["id"] = p.id;
       j["frame"] = frame.frame;
-      proposals_out << j.dump() << '\n';
-      ++proposals;
+      const planner::PlanResult r =
+          replay_planner.visit(p, frame, pipeline->image(), pipeline->options().projection);
+      j["pan_deg"] = r.waypoint.pose.pan_deg;
+      j["tilt_deg"] = r.waypoint.pose.tilt_deg;
+      j["zoom"] = r.waypoint.pose.zoom;
+      j["unique"] = r.unique();
+      if (r.unique()) {
+        proposals_out << j.dump() << '\n';
+        ++proposals;
+      } else {
+        j["skip_reason"] = planner::skip_reason_name(r.skip);
+        skipped_out << j.dump() << '\n';
+        ++skipped;
+      }
     }
     if (args.images_every > 0 && frame.frame % static_cast<std::uint64_t>(args.images_every) == 0) {
       write_frame_images(args.out, *pipeline, frame);
@@ -179,6 +202,8 @@ void run_replay(const ReplayArgs& args) {
                   {"points_over_capacity", acc.points_over_capacity},
                   {"frames", times.ms[kStageCount].size()},
                   {"proposals", proposals},
+                  {"proposals_skipped", skipped},
+                  {"head", head_file},
                   {"memory_bytes", pipeline->memory_bytes()},
                   {"timing", json::object()}};
   for (int s = 0; s < kStageCount; ++s) {
@@ -186,8 +211,9 @@ void run_replay(const ReplayArgs& args) {
   }
   summary["timing"]["frame"] = statistics(times.ms[kStageCount]);
   std::ofstream(args.out + "/summary.json") << summary.dump(2) << '\n';
-  fmt::print("scans {} (admitted {}, without odometry {}), frames {}, proposals {}\n", scans,
-             acc.scans_admitted, acc.scans_without_pose, times.ms[kStageCount].size(), proposals);
+  fmt::print("scans {} (admitted {}, without odometry {}), frames {}, proposals {} (skipped {})\n",
+             scans, acc.scans_admitted, acc.scans_without_pose, times.ms[kStageCount].size(),
+             proposals, skipped);
   if (acc.scans_without_pose > 0) {
     fmt::print(stderr,
                "warning: {} scans had no odometry (outside {:.3f} .. {:.3f} s or across a gap > "
@@ -214,6 +240,10 @@ void add_replay_command(CLI::App& app) {
       ->check(CLI::IsMember({"depth", "depth+intensity", "full"}));
   cmd->add_option("--images", args->images_every, "PNG images every Nth frame (0 = none)")
       ->check(CLI::NonNegativeNumber);
+  cmd->add_option("--head", args->head,
+                  "Head profile for the waypoint planner (default heads/sony_evi_d70.yaml "
+                  "beside --config)")
+      ->check(CLI::ExistingFile);
   cmd->callback([args] { run_replay(*args); });
 }
 

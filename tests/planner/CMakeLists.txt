@@ -11,3 +11,10 @@ if(SIGHTLINE_CORE_ONLY)
 endif()
 sightline_test(planner_head_test SOURCES planner_head_test.cpp
   LIBS sightline::sightline_planner sightline::sightline_ptz_sim sightline::sightline_ptz_drivers)
+# `sightline replay` through the planner, via the real binary (simulate, then replay).
+if(NOT SIGHTLINE_CORE_ONLY AND TARGET sightline)
+  find_package(nlohmann_json 3 REQUIRED)
+  sightline_test(replay_planner_e2e_test SOURCES replay_planner_e2e_test.cpp
+    LIBS sightline::sightline_head_config nlohmann_json::nlohmann_json)
+  add_dependencies(replay_planner_e2e_test sightline)
+endif()

@@ -1,0 +1,109 @@
+// `sightline replay` through the waypoint planner (issue 5): a short simulated capture is
+// replayed; every line of proposals.jsonl must be a unique waypoint the head can reach
+// (pan/tilt/zoom inside the profile's limits), the map must have skipped some proposals as
+// already observed (written to skipped_proposals.jsonl with their reason), and no two unique
+// proposals may sit within a voxel of each other.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "sightline/config/head_config.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+int run(const std::string& command) {
+  return std::system((command + " > /dev/null 2>&1").c_str());
+}
+
+std::vector<json> read_lines(const fs::path& file) {
+  std::vector<json> lines;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) lines.push_back(json::parse(line));
+  return lines;
+}
+
+class ReplayPlannerEndToEnd : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ =
+        fs::temp_directory_path() / ("sightline_replay_planner_e2e_" + std::to_string(::getpid()));
+    fs::remove_all(dir_);
+    ASSERT_EQ(run(bin() + " simulate --scene mine --seed 2 --duration 12 --out " + sim()), 0);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static std::string bin() { return std::string(SIGHTLINE_BINARY_DIR) + "/bin/sightline"; }
+  static std::string sim() { return (dir_ / "sim").string(); }
+  static std::string head_file() {
+    return std::string(SIGHTLINE_SOURCE_DIR) + "/config/heads/sony_evi_d70.yaml";
+  }
+  static int replay(const fs::path& out, const std::string& extra) {
+    return run(bin() + " replay --pcap " + sim() + "/scan.pcap --odom " + sim() +
+               "/odom.tum --config " + SIGHTLINE_SOURCE_DIR + "/config/sightline.yaml --out " +
+               out.string() + " " + extra);
+  }
+  static inline fs::path dir_;
+};
+
+TEST_F(ReplayPlannerEndToEnd, UniqueProposalsAreReachableAndNotAlreadyObserved) {
+  const fs::path out = dir_ / "planned";
+  ASSERT_EQ(replay(out, "--head " + head_file()), 0);
+  const sightline::ptz::HeadModel head = sightline::config::load_head_config(head_file()).model;
+  const std::vector<json> unique = read_lines(out / "proposals.jsonl");
+  const std::vector<json> skipped = read_lines(out / "skipped_proposals.jsonl");
+  ASSERT_GE(unique.size(), 2U);
+  for (const json& p : unique) {
+    for (const char* key : {"pan_deg", "tilt_deg", "zoom", "unique", "center_world", "t"}) {
+      ASSERT_TRUE(p.contains(key)) << key << " in " << p.dump();
+    }
+    EXPECT_TRUE(p["unique"].get<bool>());
+    EXPECT_FALSE(p.contains("skip_reason"));
+    EXPECT_GE(p["pan_deg"].get<double>(), head.pan_min_deg);
+    EXPECT_LE(p["pan_deg"].get<double>(), head.pan_max_deg);
+    EXPECT_GE(p["tilt_deg"].get<double>(), head.tilt_min_deg);
+    EXPECT_LE(p["tilt_deg"].get<double>(), head.tilt_max_deg);
+    EXPECT_GE(p["zoom"].get<double>(), head.zoom_min);
+    EXPECT_LE(p["zoom"].get<double>(), head.zoom_max);
+  }
+  // The ideal head looked at every unique proposal, so the map must have caught re-detections.
+  int already_observed = 0;
+  for (const json& p : skipped) {
+    EXPECT_FALSE(p["unique"].get<bool>());
+    ASSERT_TRUE(p.contains("skip_reason"));
+    if (p["skip_reason"] == "already observed") ++already_observed;
+  }
+  EXPECT_GE(already_observed, 1);
+  // No unique proposal inside the voxel of an earlier one (0.2 m voxels: 0.35 m is the
+  // diagonal).
+  for (std::size_t i = 0; i < unique.size(); ++i) {
+    for (std::size_t j = 0; j < i; ++j) {
+      double d2 = 0.0;
+      for (int k = 0; k < 3; ++k) {
+        const double d =
+            unique[i]["center_world"][k].get<double>() - unique[j]["center_world"][k].get<double>();
+        d2 += d * d;
+      }
+      EXPECT_GT(d2, 0.35 * 0.35) << unique[i].dump() << " vs " << unique[j].dump();
+    }
+  }
+  std::ifstream summary_in(out / "summary.json");
+  const json summary = json::parse(summary_in);
+  EXPECT_EQ(summary["proposals"].get<std::size_t>(), unique.size());
+  EXPECT_EQ(summary["proposals_skipped"].get<std::size_t>(), skipped.size());
+}
+
+TEST_F(ReplayPlannerEndToEnd, MissingHeadProfileFailsWithoutOutput) {
+  const fs::path out = dir_ / "no_head";
+  EXPECT_NE(replay(out, "--head " + (dir_ / "absent.yaml").string()), 0);
+  EXPECT_FALSE(fs::exists(out / "proposals.jsonl"));
+}
+
+}  // namespace
