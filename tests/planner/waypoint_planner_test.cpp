@@ -57,6 +57,7 @@ PlannerConfig test_config() {
   c.min_unobserved_voxels = 4;
   c.frustum_rays_h = 48;
   c.frustum_rays_v = 32;
+  c.resolved_range_wide_m = 1000.0;  // these tests are about the view's geometry, not resolution
   return c;
 }
 
@@ -101,6 +102,25 @@ TEST(WaypointPlanner, CapturedObjectIsSkippedHiddenOneIsNot) {
   EXPECT_TRUE(behind.unique()) << skip_reason_name(behind.skip);
   EXPECT_EQ(planner.plan(proposal_of(aside, 0.3)).skip, SkipReason::kNone);
   EXPECT_EQ(planner.counters().already_observed, 1U);
+}
+
+TEST(WaypointPlanner, AWideViewDoesNotMarkWhatItCannotResolve) {
+  const Box front{{8, 0, 0}, {1.0, 1.0, 1.0}};
+  World world{{front}};
+  PlannerConfig config = test_config();
+  config.image_fraction = 0.15;  // wide: magnification about 1
+  config.resolved_range_wide_m = 3.5;
+  WaypointPlanner planner(test::fast_visca_head(), config);
+  ASSERT_TRUE(planner.plan(proposal_of(front, 0.0)).unique());
+  Waypoint w;
+  ASSERT_TRUE(planner.next(0.1, w));
+  const double hfov = ptz::hfov_deg_at_zoom(planner.head(), w.pose.zoom);
+  const double resolved =
+      3.5 * ptz::hfov_deg_at_zoom(planner.head(), planner.head().zoom_min) / hfov;
+  ASSERT_LT(resolved, 7.0);  // the box's face, 7.5 m away, is beyond it
+  planner.mark_observed(Eigen::Isometry3d::Identity(), w.pose, world, 0.2);
+  EXPECT_EQ(planner.map().size(), 0U);
+  EXPECT_TRUE(planner.plan(proposal_of(front, 0.3)).unique());
 }
 
 TEST(WaypointPlanner, NoObservedObjectIsRevisitedOverManyFrames) {

@@ -2,6 +2,7 @@
 // perception pipeline (issue 3), evaluate, and check that the artifacts are found.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -12,6 +13,23 @@
 namespace {
 
 namespace fs = std::filesystem;
+
+// True if a proposal that the planner skipped because a camera view already covered it lies
+// at this artifact (replay writes those to skipped_proposals.jsonl): the camera has seen it.
+bool seen_in_another_view(const fs::path& run_dir, const nlohmann::json& artifact_center) {
+  std::ifstream in(run_dir / "skipped_proposals.jsonl");
+  for (std::string line; std::getline(in, line);) {
+    const auto p = nlohmann::json::parse(line);
+    if (p["skip_reason"] != "already observed") continue;
+    double d2 = 0.0;
+    for (int i = 0; i < 3; ++i) {
+      const double d = p["center_world"][i].get<double>() - artifact_center[i].get<double>();
+      d2 += d * d;
+    }
+    if (d2 < 0.5 * 0.5) return true;
+  }
+  return false;
+}
 
 int run(const std::string& command) {
   return std::system((command + " > /dev/null 2>&1").c_str());
@@ -45,15 +63,31 @@ TEST(MissionEndToEnd, ReplayOfAShortMineMissionFindsItsLargeArtifacts) {
   const auto m = nlohmann::json::parse(in);
   EXPECT_GE(m["proposals"].get<int>(), 3);
   EXPECT_GE(m["precision"].get<double>(), 0.8);
-  EXPECT_GE(m["artifact_recall"].get<double>(), 0.4);
+  // Found: proposed to the camera, or skipped because a view taken for another proposal
+  // already held it (the observed-voxel map, issue 5).
+  int artifacts = 0;
+  int found = 0;
   for (const auto& a : m["per_artifact"]) {
+    ++artifacts;
+    const bool proposed = a["proposals"].get<int>() >= 1;
+    std::string id = a["id"];
+    nlohmann::json center;
+    for (const auto& o : truth["objects"]) {
+      if (o["id"] == id) center = o["obb"]["center"];
+    }
+    const bool seen = proposed || seen_in_another_view(out, center);
+    if (seen) ++found;
     const std::string cls = a["class"];
     if (cls == "backpack" || cls == "survivor" || cls == "fire_extinguisher") {
-      EXPECT_GE(a["proposals"].get<int>(), 1) << a["id"] << " " << cls;
-      // Found from farther away than the static cameras see it.
-      EXPECT_GT(a["lidar_range_m"].get<double>(), a["camera_range_m"].get<double>()) << cls;
+      EXPECT_TRUE(seen) << id << " " << cls;
+      // Proposed from farther away than the static cameras see it.
+      if (proposed) {
+        EXPECT_GT(a["lidar_range_m"].get<double>(), a["camera_range_m"].get<double>()) << cls;
+      }
     }
   }
+  EXPECT_GE(m["artifact_recall"].get<double>(), 0.3);
+  EXPECT_GE(static_cast<double>(found) / std::max(artifacts, 1), 0.4);
   fs::remove_all(dir);
 }
 

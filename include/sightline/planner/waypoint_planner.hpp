@@ -30,6 +30,11 @@ struct PlannerConfig {
   // surfaces only; marking all free space (a huge band) costs map capacity and would make an
   // object that later walks into seen-empty space look observed.
   double mark_band_m = 1.0;
+  // A capture observes a surface only if the detector can resolve it there: up to this range at
+  // the widest zoom (the static cameras' range in the dark, 2.5-5 m in the paper), farther in
+  // proportion to the magnification. Without it a wide view taken for a near object would mark
+  // a distant one behind it as seen, and that one would never get its own zoomed look.
+  double resolved_range_wide_m = 3.5;
 };
 
 // What the planner needs of a proposal (the perception output maps onto this).
@@ -122,6 +127,8 @@ void WaypointPlanner::mark_observed(const Eigen::Isometry3d& T_world_lidar,
   const double hfov = ptz::hfov_deg_at_zoom(head_, achieved.zoom) * kRadPerDeg;
   const double vfov = ptz::vfov_deg_for_hfov(hfov / kRadPerDeg, head_.image_aspect) * kRadPerDeg;
   const Eigen::Vector3d origin = T_world_camera.translation();
+  const double magnification = ptz::hfov_deg_at_zoom(head_, head_.zoom_min) * kRadPerDeg / hfov;
+  const double resolved_m = config_.resolved_range_wide_m * magnification;
   const int nh = std::max(config_.frustum_rays_h, 1);
   const int nv = std::max(config_.frustum_rays_v, 1);
   // Rays through a regular grid on the image plane (tangent space), so they cover it evenly.
@@ -137,6 +144,7 @@ void WaypointPlanner::mark_observed(const Eigen::Isometry3d& T_world_lidar,
       const double depth = depth_m(static_cast<const Eigen::Vector3d&>(dir));
       const double length = std::min(std::isfinite(depth) ? depth : config_.frustum_max_range_m,
                                      config_.frustum_max_range_m);
+      if (length > resolved_m) continue;  // too far to be resolved at this zoom
       map_.mark_ray(origin, dir, length, t_s, length - config_.mark_band_m);
     }
   }
