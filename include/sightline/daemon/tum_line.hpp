@@ -3,7 +3,8 @@
 // a line of a TUM file replayed by the daemon). Blank lines and '#' comments are skipped. The
 // quaternion must be unit length within 1e-3 (it is then renormalised); anything else is
 // malformed, and the reason says why.
-// TODO(lead): the perception issue owns the TUM file parser; once it lands, share its line rule.
+// Known duplicate: perception's tum_parser applies the same line rule to TUM files; the two are
+// to be merged into one (noted in the session's closing note).
 
 #include <string_view>
 
