@@ -42,6 +42,21 @@ const char* move_status_name(MoveStatus status) {
 HeadDriver::HeadDriver(const HeadModel& model, ByteLink& link, HeadDriverTiming timing)
     : model_(model), link_(link), timing_(timing) {}
 
+// Waits for more reply bytes (50 ms at a time, so a dropped link is noticed); kGot when some
+// arrived in pending_.
+HeadDriver::Wait HeadDriver::refill(Clock::time_point deadline) {
+  for (;;) {
+    if (Clock::now() >= deadline) return Wait::kTimeout;
+    const std::size_t n =
+        link_.receive(buffer_, std::min(ms_until(deadline), std::chrono::milliseconds(50)));
+    if (n > 0) {
+      pending_ = {buffer_, n};
+      return Wait::kGot;
+    }
+    if (!link_.connected()) return Wait::kLinkDown;
+  }
+}
+
 HeadDriver::Wait HeadDriver::next_visca_reply(ViscaReply& reply, Clock::time_point deadline) {
   for (;;) {
     if (visca_in_.next(pending_, reply)) {
@@ -53,28 +68,14 @@ HeadDriver::Wait HeadDriver::next_visca_reply(ViscaReply& reply, Clock::time_poi
       }
       return Wait::kGot;
     }
-    if (Clock::now() >= deadline) return Wait::kTimeout;
-    const std::size_t n =
-        link_.receive(buffer_, std::min(ms_until(deadline), std::chrono::milliseconds(50)));
-    if (n > 0) {
-      pending_ = {buffer_, n};
-    } else if (!link_.connected()) {
-      return Wait::kLinkDown;
-    }
+    if (const Wait w = refill(deadline); w != Wait::kGot) return w;
   }
 }
 
 HeadDriver::Wait HeadDriver::next_pelco_reply(PelcoFrame& frame, Clock::time_point deadline) {
   for (;;) {
     if (pelco_in_.next(pending_, frame)) return Wait::kGot;
-    if (Clock::now() >= deadline) return Wait::kTimeout;
-    const std::size_t n =
-        link_.receive(buffer_, std::min(ms_until(deadline), std::chrono::milliseconds(50)));
-    if (n > 0) {
-      pending_ = {buffer_, n};
-    } else if (!link_.connected()) {
-      return Wait::kLinkDown;
-    }
+    if (const Wait w = refill(deadline); w != Wait::kGot) return w;
   }
 }
 

@@ -69,6 +69,7 @@ class HeadDriver {
 
  private:
   enum class Wait : std::uint8_t { kGot, kTimeout, kLinkDown };
+  Wait refill(std::chrono::steady_clock::time_point deadline);
   Wait next_visca_reply(ptz::ViscaReply& reply, std::chrono::steady_clock::time_point deadline);
   Wait next_pelco_reply(ptz::PelcoFrame& frame, std::chrono::steady_clock::time_point deadline);
   // Sends a VISCA command and waits for its ACK (or error), resending on timeout.
