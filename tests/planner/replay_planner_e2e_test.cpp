@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "sightline/config/head_config.hpp"
+#include "support/cli_run.hpp"
 
 namespace {
 
@@ -21,14 +22,11 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 int run(const std::string& command) {
-  return std::system((command + " > /dev/null 2>&1").c_str());
+  return sightline::test::run_quiet(command);
 }
 
 std::vector<json> read_lines(const fs::path& file) {
-  std::vector<json> lines;
-  std::ifstream in(file);
-  for (std::string line; std::getline(in, line);) lines.push_back(json::parse(line));
-  return lines;
+  return sightline::test::read_jsonl(file);
 }
 
 class ReplayPlannerEndToEnd : public ::testing::Test {

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "support/cli_run.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
@@ -32,7 +34,7 @@ bool seen_in_another_view(const fs::path& run_dir, const nlohmann::json& artifac
 }
 
 int run(const std::string& command) {
-  return std::system((command + " > /dev/null 2>&1").c_str());
+  return sightline::test::run_quiet(command);
 }
 
 TEST(MissionEndToEnd, ReplayOfAShortMineMissionFindsItsLargeArtifacts) {
