@@ -1,2 +1,10 @@
 sightline_test(decode_cli_test SOURCES decode_cli_test.cpp)
 add_dependencies(decode_cli_test sightline)
+
+# The decoder against an independent one written from the manual (docs/velodyne.md).
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+foreach(capture velodyne_vlp16 velodyne_example)
+  add_test(NAME ReferenceDecoder.${capture}
+           COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/reference_decoder_check.py
+                   $<TARGET_FILE:sightline> ${SIGHTLINE_REAL_DATA_DIR}/${capture}.pcap)
+endforeach()
