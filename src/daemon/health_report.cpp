@@ -99,8 +99,7 @@ void HealthReport::add_metrics(StatsdBatcher& b) {
   // The head counts as available only while its driver is connected and answering.
   const PtzState ptz_state = s_.ptz ? s_.ptz->state.load() : PtzState::kDisabled;
   const bool ptz_up = ptz_state == PtzState::kIdle || ptz_state == PtzState::kMoving;
-  b.gauge("ptz.available", ptz_up ? 1.0 : 0.0,
-          std::string("state:") + ptz_state_name(ptz_state));
+  b.gauge("ptz.available", ptz_up ? 1.0 : 0.0, std::string("state:") + ptz_state_name(ptz_state));
   if (s_.ptz != nullptr) {
     counter(b, "ptz.moves", s_.ptz->moves.load(), last_ptz_moves_);
     counter(b, "ptz.errors", s_.ptz->errors.load(), last_ptz_errors_);
