@@ -84,7 +84,7 @@ void run_bench_frame(const BenchFrameArgs& args) {
     clusters += frame.clusters.size();
   }
   fmt::print("window:       {} scans, {} points, image {}x{}, noise {:.3f} m, seed {}\n",
-             pipeline->window().scans(), pipeline->cloud().size, options.projection.rows,
+             pipeline->window().scans(), pipeline->window().points(), options.projection.rows,
              options.projection.cols, args.noise_m, args.seed);
   fmt::print("memory:       {:.1f} MiB preallocated\n", pipeline->memory_bytes() / 1048576.0);
   fmt::print("frames:       {} ({} clusters per frame, {} proposals in all)\n", args.frames,

@@ -25,7 +25,7 @@ struct Fixture {
     up = (frame_pose.rotation.conjugate() * Eigen::Vector3d::UnitZ()).cast<float>();
     // Snapshots of the image after each in-place stage.
     projected = std::make_unique<RangeImage>(options.projection);
-    Projector(options.projection).project(pipeline->cloud().view(), *projected);
+    Projector(options.projection).project(pipeline->window(), frame_pose, *projected);
     filled = std::make_unique<RangeImage>(*projected);
     RowFiller(options.projection, options.fill).fill(*filled);
     smoothed = std::make_unique<RangeImage>(*filled);
@@ -50,7 +50,7 @@ struct Fixture {
 void BM_Frame(benchmark::State& state) {
   Fixture& f = Fixture::get();
   for (auto _ : state) benchmark::DoNotOptimize(f.pipeline->process_frame().clusters.size());
-  state.counters["points"] = static_cast<double>(f.pipeline->cloud().size);
+  state.counters["points"] = static_cast<double>(f.pipeline->window().points());
 }
 BENCHMARK(BM_Frame)->Unit(benchmark::kMillisecond);
 
@@ -66,7 +66,7 @@ void BM_Projection(benchmark::State& state) {
   Projector projector(f.options.projection);
   RangeImage image(f.options.projection);
   for (auto _ : state)
-    benchmark::DoNotOptimize(projector.project(f.pipeline->cloud().view(), image));
+    benchmark::DoNotOptimize(projector.project(f.pipeline->window(), f.frame_pose, image));
 }
 BENCHMARK(BM_Projection)->Unit(benchmark::kMillisecond);
 

@@ -124,8 +124,10 @@ double floor_spread_m(bool deskew) {
   options.accumulation.deskew = deskew;
   TunnelRun run = make_run(tunnel, options);
   run.pipeline->process_frame();
-  const Cloud& cloud = run.pipeline->cloud();
-  const Eigen::Isometry3d world = run.pipeline->window().last_admitted().isometry();
+  const AccumulationWindow& window = run.pipeline->window();
+  Cloud cloud(window.capacity_points());
+  window.transform_into(window.last_admitted(), cloud);
+  const Eigen::Isometry3d world = window.last_admitted().isometry();
   double sum = 0.0;
   int n = 0;
   for (std::size_t i = 0; i < cloud.size; ++i) {

@@ -3,6 +3,7 @@
 // deskewed by its own firing time when deskew is on), and its transform into a LiDAR frame.
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sightline/perception/cloud.hpp"
@@ -31,6 +32,25 @@ struct AccumulationCounters {
   std::uint64_t points_over_capacity = 0;
 };
 
+// p_lidar = R^T (p_world - t) for one frame pose, the subtraction in double (far-from-origin
+// worlds stay exact). One definition for transform_into() and the fused projection, so both give
+// the same bits.
+struct WorldToLidar {
+  explicit WorldToLidar(const TimedPose& frame_pose);
+  float rt[9];  // R^T, row-major
+  double origin[3];
+
+  void apply(const CloudPoint& in, float& x, float& y, float& z) const {
+    const float dx = static_cast<float>(in.x - origin[0]);
+    const float dy = static_cast<float>(in.y - origin[1]);
+    const float dz = static_cast<float>(in.z - origin[2]);
+    // Summed as Eigen's 3x3 * 3x1 product does (a0 b0 + (a1 b1 + a2 b2)): the same bits as before.
+    x = rt[0] * dx + (rt[1] * dy + rt[2] * dz);
+    y = rt[3] * dx + (rt[4] * dy + rt[5] * dz);
+    z = rt[6] * dx + (rt[7] * dy + rt[8] * dz);
+  }
+};
+
 class AccumulationWindow {
  public:
   explicit AccumulationWindow(const AccumulationOptions& options);
@@ -39,6 +59,14 @@ class AccumulationWindow {
   Admission offer(const Scan& scan, const PoseBuffer& poses, TimedPose& scan_pose);
   // Writes every point of the window into `lidar` (the inverse of `frame_pose`) into `out`.
   void transform_into(const TimedPose& frame_pose, Cloud& out) const;
+
+  // The points of admitted slot s < scans() in the world frame, as stored: storage index
+  // (what the range image's `index` holds) = s * max_points_per_scan + i.
+  std::span<const CloudPoint> slot_points(std::uint32_t s) const {
+    return {points_.data() + slots_[s].first, slots_[s].count};
+  }
+  std::uint32_t slot_first(std::uint32_t s) const { return slots_[s].first; }
+  const CloudPoint* storage() const { return points_.data(); }
 
   std::uint32_t scans() const { return filled_; }
   std::size_t points() const;

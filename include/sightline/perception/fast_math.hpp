@@ -1,8 +1,19 @@
 #pragma once
-// atan2 without the libm call: the projection runs it twice for each of ~300k points a frame.
-// Polynomial (minimax) error below 2e-6 rad, far under a 0.3 deg pixel.
+// atan2 without the libm call: the projection runs it for each of ~300k points a frame.
+// Polynomial (minimax) error below 2e-6 rad, far under a 0.3 deg pixel. Written with selects
+// only (no branches), so that loops calling it vectorise.
 
 #include <cmath>
+
+// The hot vectorised loops get an AVX2 clone on x86-64 as well as the SSE2 baseline; the loader
+// picks one by CPUID (GCC function multiversioning). FMA is not enabled, so both clones compute
+// the same bits. Elsewhere (aarch64: NEON is the baseline) and under sanitizers: nothing.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
+    !defined(__SANITIZE_ADDRESS__)
+#define SIGHTLINE_VECTOR_CLONES [[gnu::target_clones("avx2", "default")]]
+#else
+#define SIGHTLINE_VECTOR_CLONES
+#endif
 
 namespace sightline::perception {
 
@@ -12,17 +23,17 @@ inline float fast_atan2(float y, float x) {
   const float ay = std::fabs(y);
   const float mx = ax > ay ? ax : ay;
   const float mn = ax > ay ? ay : ax;
-  if (mx == 0.0F) return 0.0F;
-  const float a = mn / mx;
+  const float a = mn / (mx == 0.0F ? 1.0F : mx);
   const float s = a * a;
   float r =
       ((((-0.0117212F * s + 0.05265332F) * s - 0.11643287F) * s + 0.19354346F) * s - 0.33262347F) *
           s +
       0.99997726F;
   r *= a;
-  if (ay > ax) r = 0.5F * kPi - r;
-  if (x < 0.0F) r = kPi - r;
-  return y < 0.0F ? -r : r;
+  r = ay > ax ? 0.5F * kPi - r : r;
+  r = x < 0.0F ? kPi - r : r;
+  r = y < 0.0F ? -r : r;
+  return mx == 0.0F ? 0.0F : r;
 }
 
 }  // namespace sightline::perception

@@ -76,7 +76,6 @@ class FramePipeline {
 
   const PerceptionOptions& options() const { return options_; }
   const AccumulationWindow& window() const { return window_; }
-  const Cloud& cloud() const { return cloud_; }
   const RangeImage& image() const { return image_; }
   const std::vector<Eigen::Vector3f>& normals() const { return normals_; }
   const std::vector<std::int32_t>& labels() const { return labels_; }
@@ -91,7 +90,6 @@ class FramePipeline {
 
   PerceptionOptions options_;
   AccumulationWindow window_;
-  Cloud cloud_;
   Projector projector_;
   RangeImage image_;
   RowFiller filler_;
@@ -131,9 +129,11 @@ const FrameResult& FramePipeline::process_frame(Runner&& run) {
   const Eigen::Vector3f up =
       (frame_pose_.rotation.conjugate() * Eigen::Vector3d::UnitZ()).cast<float>();
 
-  run(Stage::kTransform, [&] { window_.transform_into(frame_pose_, cloud_); });
-  result_.window_points = cloud_.size;
-  run(Stage::kProjection, [&] { result_.projection = projector_.project(cloud_.view(), image_); });
+  // The window's transform into the LiDAR frame is fused into the projection (each point is
+  // transformed and binned in one pass, no intermediate cloud); the transform stage only counts.
+  run(Stage::kTransform, [&] { result_.window_points = window_.points(); });
+  run(Stage::kProjection,
+      [&] { result_.projection = projector_.project(window_, frame_pose_, image_); });
   run(Stage::kFill, [&] { result_.filled_pixels = filler_.fill(image_); });
   run(Stage::kSmooth, [&] { smoother_.smooth(image_); });
   run(Stage::kNormals, [&] { normal_estimator_.estimate(image_, normals_); });

@@ -57,7 +57,15 @@ class NormalEstimator {
   void estimate(const RangeImage& image, std::vector<Eigen::Vector3f>& normals) const;
 
  private:
+  void estimate_pixel(const RangeImage& image, int row, int col,
+                      std::vector<Eigen::Vector3f>& normals) const;
+
   NormalOptions options_;
+  // Row scratch of estimate() (a const call that allocates nothing): xyz of three image rows
+  // and of the output row as separate x, y, z arrays, and per column whether the pixel needs
+  // the per-pixel path.
+  mutable std::vector<float> rows_xyz_;
+  mutable std::vector<std::uint8_t> rest_;
 };
 
 }  // namespace sightline::perception

@@ -6,6 +6,7 @@
 #include <span>
 #include <vector>
 
+#include "sightline/perception/accumulation_window.hpp"
 #include "sightline/perception/cloud.hpp"
 #include "sightline/perception/range_image.hpp"
 
@@ -22,7 +23,12 @@ class Projector {
  public:
   explicit Projector(const ProjectionOptions& options);
 
+  // A cloud already in the LiDAR frame; `index` is the point's position in `cloud`.
   ProjectionCounters project(std::span<const CloudPoint> cloud, RangeImage& image);
+  // The window transformed into the LiDAR frame of `frame_pose` and projected in one pass (no
+  // intermediate cloud is written); `index` is the point's storage index in the window.
+  ProjectionCounters project(const AccumulationWindow& window, const TimedPose& frame_pose,
+                             RangeImage& image);
 
   // Pixel centre angles, for tests and the labeler's step angles.
   double row_step_rad() const { return row_step_rad_; }
@@ -31,6 +37,12 @@ class Projector {
   double azimuth_of_col_rad(int col) const;  // clockwise from x
 
  private:
+  struct Chunk;
+  void begin(ProjectionCounters& counters);
+  void scatter(const Chunk& chunk, int n, std::uint32_t first_index, ProjectionCounters& counters);
+  template <class Gather>
+  void gather(RangeImage& image, ProjectionCounters& counters, const Gather& point_of) const;
+
   ProjectionOptions options_;
   double row_step_rad_ = 0.0;
   double col_step_rad_ = 0.0;

@@ -90,20 +90,24 @@ Admission AccumulationWindow::offer(const Scan& scan, const PoseBuffer& poses,
   return Admission::kAdmitted;
 }
 
+WorldToLidar::WorldToLidar(const TimedPose& frame_pose) {
+  const Eigen::Matrix3f r = frame_pose.rotation.toRotationMatrix().transpose().cast<float>();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) rt[3 * i + j] = r(i, j);
+    origin[i] = frame_pose.position[i];
+  }
+}
+
 void AccumulationWindow::transform_into(const TimedPose& frame_pose, Cloud& out) const {
-  // p_lidar = R^T (p_world - t); the subtraction in double keeps far-from-origin worlds exact.
-  const Eigen::Matrix3f rt = frame_pose.rotation.toRotationMatrix().transpose().cast<float>();
-  const Eigen::Vector3d origin = frame_pose.position;
+  const WorldToLidar transform(frame_pose);
   std::size_t k = 0;
   for (std::uint32_t s = 0; s < filled_; ++s) {
     const Slot& slot = slots_[s];
     const CloudPoint* in = points_.data() + slot.first;
     for (std::uint32_t i = 0; i < slot.count && k < out.capacity(); ++i) {
-      const Eigen::Vector3f d(static_cast<float>(in[i].x - origin.x()),
-                              static_cast<float>(in[i].y - origin.y()),
-                              static_cast<float>(in[i].z - origin.z()));
-      const Eigen::Vector3f p = rt * d;
-      out.points[k++] = CloudPoint{p.x(), p.y(), p.z(), in[i].intensity};
+      CloudPoint& p = out.points[k++];
+      transform.apply(in[i], p.x, p.y, p.z);
+      p.intensity = in[i].intensity;
     }
   }
   out.size = k;

@@ -43,7 +43,6 @@ const char* to_string(SegmentationMode mode) {
 FramePipeline::FramePipeline(const PerceptionOptions& options)
     : options_(options),
       window_(options.accumulation),
-      cloud_(window_.capacity_points()),
       projector_(options.projection),
       image_(options.projection),
       filler_(options.projection, options.fill),
@@ -98,7 +97,7 @@ void FramePipeline::run_propose() {
 std::size_t FramePipeline::memory_bytes() const {
   const std::size_t clusters = options_.label.max_clusters;
   const std::size_t pixels = image_.pixels();
-  return window_.memory_bytes() + cloud_.capacity() * sizeof(CloudPoint) + image_.memory_bytes() +
+  return window_.memory_bytes() + image_.memory_bytes() +
          pixels * (sizeof(Eigen::Vector3f) + sizeof(std::int32_t)) +  // normals, labels
          pixels * (3 * sizeof(float) + sizeof(std::int32_t)) +        // ground scratch + queue
          pixels * (3 * sizeof(float)) +                               // smoother

@@ -24,22 +24,38 @@ void savitzky_golay(int window, float* out, int& half) {
   half = n / 2;
 }
 
-// One row of the column-wise Savitzky-Golay pass (a function with restrict pointers, which GCC
-// vectorises). `centre` points at the row; rows above and below are `cols` apart.
-[[gnu::noinline]] void smooth_row(float* __restrict out, const float* __restrict centre, int cols,
-                                  const float* __restrict coefficients, int h, float spread) {
+// One row of the column-wise Savitzky-Golay pass (a function with restrict pointers and a
+// compile-time window, which GCC unrolls and vectorises; with the window a runtime value it
+// does not). `centre` points at the row; rows above and below are `cols` apart.
+template <int H>
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void smooth_row(float* __restrict out,
+                                                          const float* __restrict centre, int cols,
+                                                          const float* __restrict coefficients,
+                                                          float spread) {
   for (int col = 0; col < cols; ++col) {
     float sum = 0.0F;
     float lo = centre[col];
     float hi = centre[col];
-    for (int k = -h; k <= h; ++k) {
+    for (int k = -H; k <= H; ++k) {
       const float v = centre[col + k * cols];
-      sum += coefficients[k + h] * v;
+      sum += coefficients[k + H] * v;
       lo = v < lo ? v : lo;
       hi = v > hi ? v : hi;
     }
     const bool use = sum == sum && hi - lo <= spread;  // sum == sum: no NaN in the window
     out[col] = use ? (sum > 0.0F ? sum : 0.0F) : centre[col];
+  }
+}
+
+void smooth_row(float* __restrict out, const float* __restrict centre, int cols,
+                const float* __restrict coefficients, int h, float spread) {
+  switch (h) {
+    case 4:
+      return smooth_row<4>(out, centre, cols, coefficients, spread);
+    case 3:
+      return smooth_row<3>(out, centre, cols, coefficients, spread);
+    default:
+      return smooth_row<2>(out, centre, cols, coefficients, spread);
   }
 }
 
@@ -51,73 +67,123 @@ GroundRemover::GroundRemover(const ProjectionOptions& projection, const GroundOp
       smoothed_(raw_.size()),
       height_(raw_.size()),
       partner_(raw_.size()),
+      row_d_(3 * static_cast<std::size_t>(projection.cols)),
       hint_(static_cast<std::size_t>(projection.cols), 1),
       queue_(raw_.size()) {
   savitzky_golay(options.savitzky_golay_window, coefficients_, half_window_);
 }
+
+namespace {
+
+// Inclination of one row from the difference vectors d = x - x_partner (separate x, y, z
+// arrays): |atan2(d . up, |d - (d . up) up|)|, NaN where the pixel has no partner. Straight-line
+// code with selects (vectorised), the same operations in the same order as Eigen's dot and norm
+// (a0 b0 + (a1 b1 + a2 b2)), so the same bits as the per-pixel Eigen code it replaces.
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void inclination_row(
+    const float* __restrict dx, const float* __restrict dy, const float* __restrict dz,
+    const std::int32_t* __restrict partner, int cols, const float* up, float* __restrict out) {
+  const float u0 = up[0];
+  const float u1 = up[1];
+  const float u2 = up[2];
+  for (int i = 0; i < cols; ++i) {
+    const float vertical = dx[i] * u0 + (dy[i] * u1 + dz[i] * u2);
+    const float hx = dx[i] - vertical * u0;
+    const float hy = dy[i] - vertical * u1;
+    const float hz = dz[i] - vertical * u2;
+    const float horizontal = std::sqrt(hx * hx + (hy * hy + hz * hz));
+    const float angle = std::fabs(fast_atan2(vertical, horizontal));
+    out[i] = partner[i] >= 0 ? angle : kNaN;
+  }
+}
+
+}  // namespace
 
 void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Vector3f& up) {
   const int rows = image.rows;
   const int cols = image.cols;
   const float min_base2 = static_cast<float>(options_.min_baseline_m * options_.min_baseline_m);
   const int max_rows = std::max(1, options_.max_baseline_rows);
+  const float* xyz = image.xyz.data()->data();
+  const float* range = image.range.data();
+  const float u0 = up.x();
+  const float u1 = up.y();
+  const float u2 = up.z();
+  float* dx = row_d_.data();
+  float* dy = dx + cols;
+  float* dz = dy + cols;
   std::fill(hint_.begin(), hint_.end(), 1);
   for (int row = 0; row < rows; ++row) {
     for (int col = 0; col < cols; ++col) {
       const int p = row * cols + col;
-      raw_[p] = kNaN;
-      partner_[p] = -1;
-      if (!image.valid(p)) continue;
-      const Eigen::Vector3f& x = image.xyz[p];
-      height_[p] = x.dot(up);
+      partner_[p] = -1;  // (dx, dy, dz of a pixel without partner are ignored)
+      if (!(range[p] > 0.0F)) continue;
+      const float x0 = xyz[3 * p];
+      const float x1 = xyz[3 * p + 1];
+      const float x2 = xyz[3 * p + 2];
+      height_[p] = x0 * u0 + (x1 * u1 + x2 * u2);
+      // Squared distance to pixel q as Eigen's squaredNorm sums it (e0^2 + (e1^2 + e2^2)).
+      const auto distance2 = [&](int q) {
+        const float e0 = xyz[3 * q] - x0;
+        const float e1 = xyz[3 * q + 1] - x1;
+        const float e2 = xyz[3 * q + 2] - x2;
+        return e0 * e0 + (e1 * e1 + e2 * e2);
+      };
+      const auto valid = [&](int q) { return range[q] > 0.0F; };
       // The nearest pixel below at least the baseline away; else the farthest one found; for
       // the lowest rows (nothing below) the same search upwards. The row offset found for the
       // previous row of this column is the first guess (it changes slowly up a column), so a
       // pixel costs two or three distance tests instead of up to max_baseline_rows.
       int partner = -1;
+      int below = 0;  // rows from the partner up to this pixel, when the partner is below
       const auto far_enough = [&](int k) {
-        const int q = (row - k) * cols + col;
-        return image.valid(q) && (image.xyz[q] - x).squaredNorm() >= min_base2;
+        const int q = p - k * cols;
+        return valid(q) && distance2(q) >= min_base2;
       };
       const int guess = std::min(hint_[col], row);
       if (row >= 1 && far_enough(1)) {
         partner = p - cols;  // the adjacent row already is (a depth jump, or sparse rows)
+        below = 1;
       } else if (guess >= 1 && far_enough(guess)) {
         int k = guess;
         while (k > 1 && far_enough(k - 1)) --k;
-        partner = (row - k) * cols + col;
+        partner = p - k * cols;
+        below = k;
       } else if (guess >= 1) {
         // Too short (or empty) at the guess: continue further down from there.
-        int fallback = image.valid((row - guess) * cols + col) ? (row - guess) * cols + col : -1;
+        int fallback = valid(p - guess * cols) ? guess : 0;  // as rows below, 0 = none
         for (int k = guess + 1; k <= max_rows && row - k >= 0; ++k) {
-          const int q = (row - k) * cols + col;
-          if (!image.valid(q)) continue;
-          fallback = q;
-          if ((image.xyz[q] - x).squaredNorm() >= min_base2) break;
+          const int q = p - k * cols;
+          if (!valid(q)) continue;
+          fallback = k;
+          if (distance2(q) >= min_base2) break;
         }
-        if (fallback < 0) {  // nothing at or beyond the guess: the nearer rows
-          for (int k = guess - 1; k >= 1 && fallback < 0; --k) {
-            if (image.valid((row - k) * cols + col)) fallback = (row - k) * cols + col;
+        if (fallback == 0) {  // nothing at or beyond the guess: the nearer rows
+          for (int k = guess - 1; k >= 1 && fallback == 0; --k) {
+            if (valid(p - k * cols)) fallback = k;
           }
         }
-        partner = fallback;
+        if (fallback > 0) {
+          partner = p - fallback * cols;
+          below = fallback;
+        }
       }
       if (partner < 0) {  // the lowest rows: nothing below, measure against the rows above
         for (int k = 1; k <= max_rows && row + k < rows; ++k) {
-          const int q = (row + k) * cols + col;
-          if (!image.valid(q)) continue;
+          const int q = p + k * cols;
+          if (!valid(q)) continue;
           partner = q;
-          if ((image.xyz[q] - x).squaredNorm() >= min_base2) break;
+          if (distance2(q) >= min_base2) break;
         }
       }
-      if (partner >= 0 && partner < p) hint_[col] = row - partner / cols;
+      if (below > 0) hint_[col] = below;
       if (partner < 0) continue;
       partner_[p] = partner;
-      const Eigen::Vector3f d = x - image.xyz[partner];
-      const float vertical = d.dot(up);
-      const float horizontal = (d - vertical * up).norm();
-      raw_[p] = std::fabs(fast_atan2(vertical, horizontal));
+      dx[col] = x0 - xyz[3 * partner];
+      dy[col] = x1 - xyz[3 * partner + 1];
+      dz[col] = x2 - xyz[3 * partner + 2];
     }
+    const std::size_t base = static_cast<std::size_t>(row) * cols;
+    inclination_row(dx, dy, dz, partner_.data() + base, cols, up.data(), raw_.data() + base);
   }
 }
 

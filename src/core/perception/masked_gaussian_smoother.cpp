@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sightline/perception/fast_math.hpp"
 #include "sightline/perception/image_filters.hpp"
 
 namespace sightline::perception {
@@ -8,15 +9,19 @@ namespace {
 
 // Row kernels as separate functions with restrict pointers: GCC vectorises these, but not the
 // same loops written inline over three channels.
-[[gnu::noinline]] void scaled(float* __restrict out, const float* __restrict a, float w, int n) {
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void scaled(float* __restrict out,
+                                                      const float* __restrict a, float w, int n) {
   for (int i = 0; i < n; ++i) out[i] = w * a[i];
 }
-[[gnu::noinline]] void add_scaled(float* __restrict out, const float* __restrict a, float w,
-                                  int n) {
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void add_scaled(float* __restrict out,
+                                                          const float* __restrict a, float w,
+                                                          int n) {
   for (int i = 0; i < n; ++i) out[i] += w * a[i];
 }
-[[gnu::noinline]] void add_scaled_pair(float* __restrict out, const float* __restrict a,
-                                       const float* __restrict b, float w, int n) {
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void add_scaled_pair(float* __restrict out,
+                                                               const float* __restrict a,
+                                                               const float* __restrict b, float w,
+                                                               int n) {
   for (int i = 0; i < n; ++i) out[i] += w * (a[i] + b[i]);
 }
 

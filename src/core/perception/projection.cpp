@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <limits>
 
 #include "sightline/perception/fast_math.hpp"
 
@@ -10,6 +11,8 @@ namespace sightline::perception {
 namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
+constexpr std::uint64_t kNoPoint = ~std::uint64_t{0};
+constexpr std::int32_t kOutsideRange = std::numeric_limits<std::int32_t>::min();  // as a bin
 }  // namespace
 
 Projector::Projector(const ProjectionOptions& options)
@@ -46,30 +49,98 @@ double Projector::azimuth_of_col_rad(int col) const {
   return (col + 0.5) * col_step_rad_;
 }
 
-ProjectionCounters Projector::project(std::span<const CloudPoint> cloud, RangeImage& image) {
-  ProjectionCounters counters;
-  const float min_r2 = static_cast<float>(options_.min_range_m * options_.min_range_m);
-  const float max_r2 = static_cast<float>(options_.max_range_m * options_.max_range_m);
-  const int rows = image.rows;
-  const int cols = image.cols;
-  const int last_bin = static_cast<int>(row_of_bin_.size()) - 1;
-  const float two_pi = static_cast<float>(2.0 * kPi);
-  constexpr std::uint64_t kNoPoint = ~std::uint64_t{0};
-  std::fill(keys_.begin(), keys_.end(), kNoPoint);
+// Per-point results of the vectorised pass, consumed by the scalar scatter.
+struct Projector::Chunk {
+  static constexpr int kSize = 256;
+  float range[kSize];
+  float sine[kSize];        // sin(elevation)
+  std::int32_t bin[kSize];  // sin(elevation) bin, or kOutsideRange
+  std::int32_t col[kSize];
+};
 
-  // Pass 1: one scattered access per point. The key (range bits, point index) orders by range
-  // (positive floats compare like their bit patterns), so the minimum is the nearest return.
-  for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const CloudPoint& p = cloud[i];
-    const float r2 = p.x * p.x + p.y * p.y + p.z * p.z;
-    if (r2 < min_r2 || r2 > max_r2) {
+namespace {
+
+struct PolarConstants {
+  float min_r2;
+  float max_r2;
+  float sin_min;
+  float bins_per_sin;
+  float cols_per_rad;
+  int cols;
+};
+
+PolarConstants polar_constants(const ProjectionOptions& o, float sin_min, float bins_per_sin,
+                               float cols_per_rad) {
+  return {static_cast<float>(o.min_range_m * o.min_range_m),
+          static_cast<float>(o.max_range_m * o.max_range_m),
+          sin_min,
+          bins_per_sin,
+          cols_per_rad,
+          o.cols};
+}
+
+// Clamped before the float -> int conversion (NaN and huge values are undefined behaviour);
+// inside [lo, hi] the value and its truncation toward zero are unchanged.
+inline float clamp_for_int(float v, float lo, float hi) {
+  return !(v >= lo) ? lo : (v > hi ? hi : v);
+}
+
+// Range, sin(elevation), elevation bin and column of n points: straight-line code with selects
+// only (no libm call, no branch, no scatter), which GCC vectorises. With kTransform the points
+// are in the world frame and first go through `transform`.
+template <bool kTransform>
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void polar(
+    const CloudPoint* __restrict in, int n, const WorldToLidar& transform,
+    const PolarConstants& constants, float* __restrict range, float* __restrict sine,
+    std::int32_t* __restrict bin, std::int32_t* __restrict col) {
+  const WorldToLidar t = transform;
+  const PolarConstants k = constants;
+  constexpr float kTwoPi = static_cast<float>(2.0 * kPi);
+  for (int j = 0; j < n; ++j) {
+    float x = in[j].x;
+    float y = in[j].y;
+    float z = in[j].z;
+    if constexpr (kTransform) t.apply(in[j], x, y, z);
+    const float r2 = x * x + y * y + z * z;
+    const bool in_range = !(r2 < k.min_r2 || r2 > k.max_r2);
+    const float r = std::sqrt(r2);
+    const float s = z / r;
+    const auto b =
+        static_cast<std::int32_t>(clamp_for_int((s - k.sin_min) * k.bins_per_sin, -1.0F, 1.0e6F));
+    float azimuth = fast_atan2(-y, x);  // clockwise from x, as the sensor counts
+    azimuth = azimuth < 0.0F ? azimuth + kTwoPi : azimuth;
+    auto c = static_cast<std::int32_t>(clamp_for_int(azimuth * k.cols_per_rad, 0.0F, 1.0e6F));
+    c = c >= k.cols ? c - k.cols : c;
+    range[j] = r;
+    sine[j] = s;
+    bin[j] = in_range ? b : kOutsideRange;
+    col[j] = c;
+  }
+}
+
+}  // namespace
+
+void Projector::begin(ProjectionCounters& counters) {
+  counters = ProjectionCounters{};
+  std::fill(keys_.begin(), keys_.end(), kNoPoint);
+}
+
+// One scattered access per point. The key (range bits, point index) orders by range (positive
+// floats compare like their bit patterns), so the minimum is the nearest return.
+void Projector::scatter(const Chunk& chunk, int n, std::uint32_t first_index,
+                        ProjectionCounters& counters) {
+  const int rows = options_.rows;
+  const int cols = options_.cols;
+  const int last_bin = static_cast<int>(row_of_bin_.size()) - 1;
+  const float top = row_top_sin_[rows - 1];
+  for (int j = 0; j < n; ++j) {
+    const int bin = chunk.bin[j];
+    if (bin == kOutsideRange) {
       ++counters.outside_range;
       continue;
     }
-    const float r = std::sqrt(r2);
-    const float s = p.z / r;
-    const int bin = static_cast<int>((s - sin_min_) * bins_per_sin_);
-    if (bin < 0 || bin > last_bin || (bin == last_bin && s >= row_top_sin_[rows - 1])) {
+    const float s = chunk.sine[j];
+    if (bin < 0 || bin > last_bin || (bin == last_bin && s >= top)) {
       ++counters.outside_elevation;
       continue;
     }
@@ -80,33 +151,97 @@ ProjectionCounters Projector::project(std::span<const CloudPoint> cloud, RangeIm
         continue;
       }
     }
-    float azimuth = fast_atan2(-p.y, p.x);  // clockwise from x, as the sensor counts
-    if (azimuth < 0.0F) azimuth += two_pi;
-    int col = static_cast<int>(azimuth * cols_per_rad_);
-    if (col >= cols) col -= cols;
     ++counters.projected;
-    const std::uint64_t key = static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(r)) << 32 |
-                              static_cast<std::uint32_t>(i);
-    std::uint64_t& slot = keys_[static_cast<std::size_t>(row) * cols + col];
+    const std::uint64_t key =
+        static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(chunk.range[j])) << 32 |
+        (first_index + static_cast<std::uint32_t>(j));
+    std::uint64_t& slot = keys_[static_cast<std::size_t>(row) * cols + chunk.col[j]];
     slot = key < slot ? key : slot;
   }
-  // Pass 2: sequential over the pixels, gathering the winning point.
+}
+
+namespace {
+
+// Range, point index and filled flag of every pixel from its key (vectorised).
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void unpack_keys(const std::uint64_t* __restrict keys,
+                                                           std::size_t n, float* __restrict range,
+                                                           std::int32_t* __restrict index,
+                                                           std::uint8_t* __restrict filled) {
+  for (std::size_t px = 0; px < n; ++px) {
+    const std::uint64_t key = keys[px];
+    const bool empty = key == kNoPoint;
+    range[px] = empty ? 0.0F : std::bit_cast<float>(static_cast<std::uint32_t>(key >> 32));
+    index[px] = empty ? -1 : static_cast<std::int32_t>(static_cast<std::uint32_t>(key));
+    filled[px] = 0;
+  }
+}
+
+}  // namespace
+
+// Sequential over the pixels, gathering the winning point: point_of(index, x, y, z) returns
+// its intensity and writes its LiDAR-frame position.
+template <class Gather>
+void Projector::gather(RangeImage& image, ProjectionCounters& counters,
+                       const Gather& point_of) const {
+  unpack_keys(keys_.data(), keys_.size(), image.range.data(), image.index.data(),
+              image.filled.data());
   for (std::size_t px = 0; px < keys_.size(); ++px) {
     const std::uint64_t key = keys_[px];
-    image.filled[px] = 0;
-    if (key == kNoPoint) {
-      image.range[px] = 0.0F;
-      image.index[px] = -1;
-      continue;
-    }
-    const auto i = static_cast<std::uint32_t>(key);
-    const CloudPoint& p = cloud[i];
+    if (key == kNoPoint) continue;
     ++counters.occupied_pixels;
-    image.range[px] = std::bit_cast<float>(static_cast<std::uint32_t>(key >> 32));
-    image.intensity[px] = p.intensity;
-    image.xyz[px] = Eigen::Vector3f(p.x, p.y, p.z);
-    image.index[px] = static_cast<std::int32_t>(i);
+    float x;
+    float y;
+    float z;
+    image.intensity[px] = point_of(static_cast<std::uint32_t>(key), x, y, z);
+    image.xyz[px] = Eigen::Vector3f(x, y, z);
   }
+}
+
+ProjectionCounters Projector::project(std::span<const CloudPoint> cloud, RangeImage& image) {
+  ProjectionCounters counters;
+  begin(counters);
+  const WorldToLidar unused(TimedPose{});
+  const PolarConstants constants =
+      polar_constants(options_, sin_min_, bins_per_sin_, cols_per_rad_);
+  Chunk chunk;
+  for (std::size_t first = 0; first < cloud.size(); first += Chunk::kSize) {
+    const int n = static_cast<int>(std::min<std::size_t>(Chunk::kSize, cloud.size() - first));
+    polar<false>(cloud.data() + first, n, unused, constants, chunk.range, chunk.sine, chunk.bin,
+                 chunk.col);
+    scatter(chunk, n, static_cast<std::uint32_t>(first), counters);
+  }
+  gather(image, counters, [&](std::uint32_t i, float& x, float& y, float& z) {
+    const CloudPoint& p = cloud[i];
+    x = p.x;
+    y = p.y;
+    z = p.z;
+    return p.intensity;
+  });
+  return counters;
+}
+
+ProjectionCounters Projector::project(const AccumulationWindow& window, const TimedPose& frame_pose,
+                                      RangeImage& image) {
+  ProjectionCounters counters;
+  begin(counters);
+  const WorldToLidar transform(frame_pose);
+  const PolarConstants constants =
+      polar_constants(options_, sin_min_, bins_per_sin_, cols_per_rad_);
+  Chunk chunk;
+  for (std::uint32_t s = 0; s < window.scans(); ++s) {
+    const std::span<const CloudPoint> points = window.slot_points(s);
+    for (std::size_t first = 0; first < points.size(); first += Chunk::kSize) {
+      const int n = static_cast<int>(std::min<std::size_t>(Chunk::kSize, points.size() - first));
+      polar<true>(points.data() + first, n, transform, constants, chunk.range, chunk.sine,
+                  chunk.bin, chunk.col);
+      scatter(chunk, n, window.slot_first(s) + static_cast<std::uint32_t>(first), counters);
+    }
+  }
+  const CloudPoint* storage = window.storage();
+  gather(image, counters, [&](std::uint32_t i, float& x, float& y, float& z) {
+    transform.apply(storage[i], x, y, z);
+    return storage[i].intensity;
+  });
   return counters;
 }
 
