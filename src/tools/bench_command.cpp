@@ -4,8 +4,10 @@
 // packet.
 #include <fmt/core.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -57,11 +59,18 @@ void run_bench_decode(const BenchDecodeArgs& args) {
   const auto pass_us =
       static_cast<std::uint32_t>(std::lround((last.timestamp_us - first.timestamp_us) + period_us));
 
-  double checksum = 0.0;
+  // The checksum only keeps every decoded field observable. A wrapping sum of the points' bytes
+  // as 64-bit words vectorises, so it costs little next to the decoding it guards (a float sum
+  // of x + y + z cost 2.9k instructions per packet, a seventh of the total).
+  std::uint64_t checksum = 0;
   std::uint64_t points = 0;
   const auto on_scan = [&](const Scan& scan) {
-    float sum = 0.0F;
-    for (const LidarPoint& p : scan.points) sum += p.x + p.y + p.z;
+    std::uint64_t sum = 0;
+    for (const LidarPoint& p : scan.points) {
+      std::array<std::uint64_t, sizeof(LidarPoint) / 8> words;
+      std::memcpy(words.data(), &p, sizeof p);
+      for (const std::uint64_t w : words) sum += w;
+    }
     checksum += sum;
     points += scan.points.size();
   };
@@ -88,7 +97,7 @@ void run_bench_decode(const BenchDecodeArgs& args) {
   fmt::print("time:         {:.3f} s\n", seconds);
   fmt::print("packets/s:    {:.0f}\n", static_cast<double>(args.packets) / seconds);
   fmt::print("points/s:     {:.0f}\n", static_cast<double>(points) / seconds);
-  fmt::print("checksum:     {:.6f}\n", checksum);
+  fmt::print("checksum:     {:016x}\n", checksum);
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sightline/velodyne/lidar_point.hpp"
+#include "sightline/velodyne/packet_layout.hpp"
 #include "sightline/velodyne/sensor_model.hpp"
 
 namespace sightline {
@@ -80,14 +81,35 @@ class PacketDecoder {
   const SensorCalibration& calibration() const { return calibration_; }
 
  private:
-  struct ChannelGeometry {
-    float cos_elevation = 0.0F;
-    float sin_elevation = 0.0F;
-    float vertical_offset_m = 0.0F;
-    std::uint8_t ring = 0;
-    std::uint8_t sequence_in_block = 0;
-    float block_fraction = 0.0F;  // time into the block / block duration
-    double offset_in_block_s = 0.0;
+  static constexpr int kChannels = velodyne_layout::kChannelsPerBlock;
+  // Per-channel constants of a block, one array per field so that the loops over the 32
+  // channels of a block vectorise.
+  struct ChannelTables {
+    std::array<float, kChannels> cos_elevation{};
+    std::array<float, kChannels> sin_elevation{};
+    std::array<float, kChannels> vertical_offset_m{};
+    std::array<float, kChannels> block_fraction{};  // time into the block / block duration
+    std::array<double, kChannels> offset_in_block_s{};
+    std::array<std::uint32_t, kChannels> ring_bit{};  // 1 << ring
+    // 1 << channel: a table, because SSE2 has no per-lane variable shift to vectorise it.
+    std::array<std::uint32_t, kChannels> channel_bit{};
+    // The point's last four bytes (intensity, ring, return type, firing) with only the ring
+    // and the firing's place in the block filled in.
+    std::array<std::uint32_t, kChannels> tail{};
+  };
+  // One block's candidate points, one array per field: every channel is computed, return or
+  // not, in loops the compiler vectorises, and only the kept ones are copied out.
+  struct BlockPoints {
+    alignas(32) std::array<float, kChannels> x;
+    alignas(32) std::array<float, kChannels> y;
+    alignas(32) std::array<float, kChannels> z;
+    alignas(32) std::array<float, kChannels> range_m;
+    alignas(32) std::array<float, kChannels> azimuth_deg;
+    alignas(32) std::array<std::int32_t, kChannels> distance;
+    alignas(32) std::array<std::uint32_t, kChannels> intensity;
+    alignas(32) std::array<std::uint32_t, kChannels> tail;
+    std::uint32_t kept = 0;                    // bit c: channel c passed the range gate
+    std::array<std::uint32_t, 2> ring_mask{};  // per sequence: bit r set if ring r has a point
   };
 
   void start_firings(int azimuth_cdeg, int step_cdeg, double block_time_s,
@@ -105,9 +127,6 @@ class PacketDecoder {
     LidarPoint* points;
     int count;
     std::uint32_t* masks;
-    std::uint16_t min_distance;
-    std::uint16_t max_distance;
-    float resolution;
   };
   // Direction, azimuth step and time of one block's first firing.
   struct BlockFrame {
@@ -120,8 +139,9 @@ class PacketDecoder {
     int first_firing = 0;
   };
   BlockFrame block_frame(int azimuth_cdeg, int step_cdeg, double time_s, int first_firing) const;
-  std::uint32_t emit_point(const std::uint8_t* channel, const ChannelGeometry& g,
-                           const BlockFrame& frame, ReturnType type, PointSink& sink) const;
+  void block_points(const BlockFrame& frame, const std::uint8_t* channels, std::uint32_t tail,
+                    BlockPoints& out) const;
+  void emit_point(const BlockPoints& block, int c, double block_time_s, PointSink& sink) const;
   void finish_packet(const PointSink& sink, DecodedPacket& out) const;
 
   SensorCalibration calibration_;
@@ -131,7 +151,7 @@ class PacketDecoder {
   std::uint16_t max_distance_;
   double block_duration_s_;
   double sequence_period_s_;
-  std::array<ChannelGeometry, 32> channels_{};
+  ChannelTables channels_;
   std::vector<CosSin> trig_;  // per 0.01 deg of azimuth
 };
 

@@ -1,7 +1,10 @@
 #include "sightline/velodyne/packet_decoder.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstddef>
+#include <cstring>
 #include <numbers>
 
 #include "sightline/velodyne/packet_layout.hpp"
@@ -23,6 +26,23 @@ void count_firing_points(DecodedPacket& out) {
     const int end = f + 1 < out.firing_count ? out.firings[f + 1].first_point : out.point_count;
     out.firings[f].point_count = static_cast<std::uint16_t>(end - out.firings[f].first_point);
   }
+}
+
+// The last four bytes of a LidarPoint (intensity, ring, return type, firing) as one word, so
+// that the per-point work adds the intensity to a constant instead of storing four bytes.
+static_assert(offsetof(LidarPoint, firing) == offsetof(LidarPoint, intensity) + 3 &&
+                  offsetof(LidarPoint, ring) == offsetof(LidarPoint, intensity) + 1 &&
+                  offsetof(LidarPoint, return_type) == offsetof(LidarPoint, intensity) + 2,
+              "the tail word covers the point's four byte fields");
+std::uint32_t point_tail(std::uint8_t intensity, std::uint8_t ring, ReturnType type, int firing) {
+  LidarPoint p{};
+  p.intensity = intensity;
+  p.ring = ring;
+  p.return_type = type;
+  p.firing = static_cast<std::uint8_t>(firing);
+  std::uint32_t tail = 0;
+  std::memcpy(&tail, &p.intensity, sizeof tail);
+  return tail;
 }
 
 int wrap_cdeg(int diff) {
@@ -115,16 +135,17 @@ PacketDecoder::PacketDecoder(const SensorCalibration& calibration, RangeGate gat
     const int laser = c % timing_.lasers_per_sequence;
     const int sequence = c / timing_.lasers_per_sequence;
     const double elevation = calibration_.lasers[laser].elevation_deg * std::numbers::pi / 180.0;
-    ChannelGeometry& g = channels_[c];
-    g.cos_elevation = static_cast<float>(std::cos(elevation));
-    g.sin_elevation = static_cast<float>(std::sin(elevation));
-    g.vertical_offset_m = static_cast<float>(calibration_.lasers[laser].vertical_offset_m);
-    g.ring = ring_of_laser[laser];
-    g.sequence_in_block = static_cast<std::uint8_t>(sequence);
+    ChannelTables& t = channels_;
+    t.cos_elevation[c] = static_cast<float>(std::cos(elevation));
+    t.sin_elevation[c] = static_cast<float>(std::sin(elevation));
+    t.vertical_offset_m[c] = static_cast<float>(calibration_.lasers[laser].vertical_offset_m);
+    t.ring_bit[c] = 1U << ring_of_laser[laser];
+    t.channel_bit[c] = 1U << c;
+    t.tail[c] = point_tail(0, ring_of_laser[laser], static_cast<ReturnType>(0), sequence);
     const double offset_us =
         sequence * timing_.sequence_period_us + laser * timing_.laser_spacing_us;
-    g.offset_in_block_s = offset_us * 1e-6;
-    g.block_fraction = static_cast<float>(offset_us / block_us);
+    t.offset_in_block_s[c] = offset_us * 1e-6;
+    t.block_fraction[c] = static_cast<float>(offset_us / block_us);
   }
 }
 
@@ -150,44 +171,83 @@ void PacketDecoder::decode_checked(std::span<const std::uint8_t> bytes, const Pa
   }
 }
 
-// Inlined into the channel loops: most channels indoors have no return, and a call per channel
-// would cost more than the test that skips it. The point is built in a local and stored whole,
-// so that its byte fields do not make the compiler reload the tables (a char store may alias).
-// Returns the ring bit of the point, 0 if there was none.
-[[gnu::always_inline]] inline std::uint32_t PacketDecoder::emit_point(const std::uint8_t* channel,
-                                                                      const ChannelGeometry& g,
-                                                                      const BlockFrame& frame,
-                                                                      ReturnType type,
-                                                                      PointSink& sink) const {
-  const std::uint16_t distance = load_u16le(channel);
-  // Gate on raw counts; min_distance >= 1, so a zero distance (no return) never passes.
-  if (distance < sink.min_distance || distance > sink.max_distance) return 0;
-  const float range = static_cast<float>(distance) * sink.resolution;
-  // Rotate the block's direction by the laser's share of the step to the next block. The angle
-  // is under 2 deg (read_packet_header rejects larger steps), so cos d = 1 - d^2/2 and
-  // sin d = d - d^3/6 are exact to 1e-7 rad.
-  const float d = frame.step_rad * g.block_fraction;
-  const float d2 = d * d;
-  const float cos_d = 1.0F - 0.5F * d2;
-  const float sin_d = d - d * d2 * (1.0F / 6.0F);
-  const float cos_a = frame.cos_azimuth * cos_d - frame.sin_azimuth * sin_d;
-  const float sin_a = frame.sin_azimuth * cos_d + frame.cos_azimuth * sin_d;
-  float azimuth_deg = frame.azimuth_deg + frame.step_deg * g.block_fraction;
-  if (azimuth_deg >= 360.0F) azimuth_deg -= 360.0F;
-  const float horizontal = range * g.cos_elevation;
-  LidarPoint p;
-  p.time_s = frame.time_s + g.offset_in_block_s;
-  p.x = horizontal * cos_a;
-  p.y = -horizontal * sin_a;
-  p.z = range * g.sin_elevation + g.vertical_offset_m;
-  p.range_m = range;
-  p.azimuth_deg = azimuth_deg;
-  p.intensity = channel[2];
-  p.ring = g.ring;
-  p.return_type = type;
-  p.firing = static_cast<std::uint8_t>(frame.first_firing + g.sequence_in_block);
-  sink.points[sink.count++] = p;
-  return 1U << g.ring;
+// Whether a channel has a return is as good as random, so every channel of a block is computed
+// without a branch, in loops the compiler vectorises, and the range gate only decides which
+// points are copied out. That costs less than scalar maths and a mispredicted branch per point.
+// `tail` holds the return type and the block's first firing.
+void PacketDecoder::block_points(const BlockFrame& frame, const std::uint8_t* channels,
+                                 std::uint32_t tail, BlockPoints& out) const {
+  // The byte layout (3-byte stride) does not vectorise: gather it first.
+#pragma GCC unroll 32
+  for (int c = 0; c < kChannels; ++c) {
+    out.distance[c] = load_u16le(channels + c * kChannelSize);
+    out.intensity[c] = channels[c * kChannelSize + 2];
+  }
+  // Locals, so that the compiler need not reload them after every store to `out`.
+  const ChannelTables& t = channels_;
+  const float cos_azimuth = frame.cos_azimuth;
+  const float sin_azimuth = frame.sin_azimuth;
+  const float azimuth_deg = frame.azimuth_deg;
+  const float step_deg = frame.step_deg;
+  const float step_rad = frame.step_rad;
+  const float resolution = distance_resolution_;
+  // min_distance >= 1, so a zero distance (no return) never passes.
+  const std::int32_t min_distance = min_distance_;
+  const std::int32_t max_distance = max_distance_;
+  std::array<std::uint32_t, kChannels> kept_bit;
+  std::array<std::uint32_t, kChannels> ring_bit;
+  for (int c = 0; c < kChannels; ++c) {
+    // Rotate the block's direction by the laser's share of the step to the next block. The
+    // angle is under 2 deg (read_packet_header rejects larger steps), so cos d = 1 - d^2/2 and
+    // sin d = d - d^3/6 are exact to 1e-7 rad.
+    const float d = step_rad * t.block_fraction[c];
+    const float d2 = d * d;
+    const float cos_d = 1.0F - 0.5F * d2;
+    const float sin_d = d - d * d2 * (1.0F / 6.0F);
+    const float cos_a = cos_azimuth * cos_d - sin_azimuth * sin_d;
+    const float sin_a = sin_azimuth * cos_d + cos_azimuth * sin_d;
+    const std::int32_t distance = out.distance[c];
+    const float range = static_cast<float>(distance) * resolution;
+    const float horizontal = range * t.cos_elevation[c];
+    out.x[c] = horizontal * cos_a;
+    out.y[c] = -horizontal * sin_a;
+    out.z[c] = range * t.sin_elevation[c] + t.vertical_offset_m[c];
+    out.range_m[c] = range;
+    // May reach past 360 deg: wrapped below (a comparison here stops GCC vectorising).
+    out.azimuth_deg[c] = azimuth_deg + step_deg * t.block_fraction[c];
+    out.tail[c] = tail + t.tail[c] + out.intensity[c];
+    const std::uint32_t all_if_kept =
+        0U - static_cast<std::uint32_t>((distance >= min_distance) & (distance <= max_distance));
+    kept_bit[c] = t.channel_bit[c] & all_if_kept;
+    ring_bit[c] = t.ring_bit[c] & all_if_kept;
+  }
+  std::uint32_t kept = 0;
+  for (int c = 0; c < kChannels; ++c) kept |= kept_bit[c];
+  out.kept = kept;
+  const int lasers = timing_.lasers_per_sequence;
+  for (int s = 0; s < timing_.sequences_per_block; ++s) {
+    std::uint32_t rings = 0;
+    for (int l = 0; l < lasers; ++l) rings |= ring_bit[s * lasers + l];
+    out.ring_mask[s] = rings;
+  }
+  // Only the block that crosses 0 deg needs the wrap.
+  if (azimuth_deg + step_deg >= 360.0F) {
+    for (float& a : out.azimuth_deg) a = a >= 360.0F ? a - 360.0F : a;
+  }
+}
+
+// Copies channel c of the block to the next point.
+[[gnu::always_inline]] inline void PacketDecoder::emit_point(const BlockPoints& block, int c,
+                                                             double block_time_s,
+                                                             PointSink& sink) const {
+  LidarPoint& p = sink.points[sink.count++];
+  p.time_s = block_time_s + channels_.offset_in_block_s[c];
+  p.x = block.x[c];
+  p.y = block.y[c];
+  p.z = block.z[c];
+  p.range_m = block.range_m[c];
+  p.azimuth_deg = block.azimuth_deg[c];
+  std::memcpy(&p.intensity, &block.tail[c], sizeof block.tail[c]);
 }
 
 PacketDecoder::BlockFrame PacketDecoder::block_frame(int azimuth_cdeg, int step_cdeg, double time_s,
@@ -229,8 +289,8 @@ void PacketDecoder::decode_single_as(const std::uint8_t* bytes, DecodedPacket& o
   const ReturnType type =
       out.header.return_mode == ReturnMode::kLast ? ReturnType::kLast : ReturnType::kStrongest;
   std::array<std::uint32_t, kMaxFiringsPerPacket> masks{};
-  PointSink sink{out.points.data(),   0, masks.data(), min_distance_, max_distance_,
-                 distance_resolution_};
+  PointSink sink{out.points.data(), 0, masks.data()};
+  BlockPoints block;
   int step = 0;
   for (int b = 0; b < kBlocksPerPacket; ++b) {
     const std::uint16_t azimuth = block_azimuth(bytes, b);
@@ -240,14 +300,17 @@ void PacketDecoder::decode_single_as(const std::uint8_t* bytes, DecodedPacket& o
     const BlockFrame frame =
         block_frame(azimuth, step, out.time_s + b * block_duration_s_, out.firing_count);
     start_firings(azimuth, step, frame.time_s, out);
+    block_points(frame, channels, point_tail(0, 0, type, frame.first_firing), block);
     for (int s = 0; s < kSequences; ++s) {
       out.firings[frame.first_firing + s].first_point = static_cast<std::uint16_t>(sink.count);
-      std::uint32_t mask = 0;
-      for (int l = 0; l < kLasers; ++l) {
-        const int c = s * kLasers + l;
-        mask |= emit_point(channels + c * kChannelSize, channels_[c], frame, type, sink);
+      masks[frame.first_firing + s] = block.ring_mask[s];
+      // Visit only the kept channels, lowest first: one loop exit per sequence instead of a
+      // mispredicted test per channel.
+      constexpr std::uint32_t kSequenceLanes = kLasers == 32 ? 0xFFFFFFFFU : ((1U << kLasers) - 1U);
+      for (std::uint32_t lanes = (block.kept >> (s * kLasers)) & kSequenceLanes; lanes != 0;
+           lanes &= lanes - 1) {
+        emit_point(block, s * kLasers + std::countr_zero(lanes), frame.time_s, sink);
       }
-      masks[frame.first_firing + s] = mask;
     }
   }
   finish_packet(sink, out);
@@ -257,8 +320,9 @@ void PacketDecoder::decode_dual(const std::uint8_t* bytes, DecodedPacket& out) c
   const int sequences = timing_.sequences_per_block;
   const int lasers = timing_.lasers_per_sequence;
   std::array<std::uint32_t, kMaxFiringsPerPacket> masks{};
-  PointSink sink{out.points.data(),   0, masks.data(), min_distance_, max_distance_,
-                 distance_resolution_};
+  PointSink sink{out.points.data(), 0, masks.data()};
+  BlockPoints last_block;
+  BlockPoints strongest_block;
   int step = 0;
   for (int b = 0; b < kBlocksPerPacket; b += 2) {
     // The even block holds the last return, the odd one the strongest (or second strongest).
@@ -269,22 +333,29 @@ void PacketDecoder::decode_dual(const std::uint8_t* bytes, DecodedPacket& out) c
     const BlockFrame frame =
         block_frame(azimuth, step, out.time_s + (b / 2) * block_duration_s_, out.firing_count);
     start_firings(azimuth, step, frame.time_s, out);
-    for (int s = 0; s < sequences; ++s) {
-      const int first = s * lasers;
-      out.firings[frame.first_firing + s].first_point = static_cast<std::uint16_t>(sink.count);
-      std::uint32_t mask = 0;
-      for (int c = first; c < first + lasers; ++c) {
-        const ChannelGeometry& g = channels_[c];
-        const std::uint8_t* l = last + c * kChannelSize;
-        const std::uint8_t* st = strongest + c * kChannelSize;
-        if (load_u16le(l) == load_u16le(st)) {
-          mask |= emit_point(l, g, frame, ReturnType::kBoth, sink);
-        } else {
-          mask |= emit_point(l, g, frame, ReturnType::kLast, sink);
-          mask |= emit_point(st, g, frame, ReturnType::kStrongest, sink);
-        }
+    const std::uint32_t firing_tail =
+        point_tail(0, 0, static_cast<ReturnType>(0), frame.first_firing);
+    block_points(frame, last, firing_tail + point_tail(0, 0, ReturnType::kLast, 0), last_block);
+    block_points(frame, strongest, firing_tail + point_tail(0, 0, ReturnType::kStrongest, 0),
+                 strongest_block);
+    // Both returns the same: one point, flagged as both.
+    const std::uint32_t last_to_both =
+        point_tail(0, 0, ReturnType::kBoth, 0) - point_tail(0, 0, ReturnType::kLast, 0);
+    std::uint32_t same = 0;
+    for (int c = 0; c < kChannels; ++c) {
+      if (last_block.distance[c] == strongest_block.distance[c]) {
+        last_block.tail[c] += last_to_both;
+        same |= 1U << c;
       }
-      masks[frame.first_firing + s] = mask;
+    }
+    const std::uint32_t strongest_kept = strongest_block.kept & ~same;
+    for (int s = 0; s < sequences; ++s) {
+      out.firings[frame.first_firing + s].first_point = static_cast<std::uint16_t>(sink.count);
+      masks[frame.first_firing + s] = last_block.ring_mask[s] | strongest_block.ring_mask[s];
+      for (int c = s * lasers; c < (s + 1) * lasers; ++c) {
+        if ((last_block.kept >> c) & 1U) emit_point(last_block, c, frame.time_s, sink);
+        if ((strongest_kept >> c) & 1U) emit_point(strongest_block, c, frame.time_s, sink);
+      }
     }
   }
   finish_packet(sink, out);
