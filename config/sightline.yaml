@@ -64,7 +64,8 @@ head:
                                # absent at start-up: the daemon runs on and reconnects with backoff
   baud: 0                      # 0 = the profile's link.baud; else 1200..115200
 
-# --- perception: accumulation to object proposals (docs/perception.md); the paper's Table 1 ---
+# --- perception: accumulation to object proposals (docs/perception.md); the paper's Table 1 but
+# for the tuned cluster filters ---
 perception:
   accumulation:
     window_scans: 10          # N_c: scans in the sliding window
@@ -108,13 +109,20 @@ perception:
     intensity_jump: 60.0      # I_n: neighbours differing more in intensity do not join
     min_cluster_points: 10    # smaller components are speckle, never reported
     max_clusters: 2048        # preallocated clusters per frame; more are counted and dropped
-  filters:
+  filters:                    # tuned on simulated missions (docs/simulation.md); the paper's
+                              # Table 1 values: config/table1.yaml
     volume_box: oriented      # oriented (PCA box of the points) | axis_aligned (LiDAR frame)
-    volume_min_m3: 0.01       # V_min [m^3]
+    volume_min_m3: 0.001      # V_min [m^3] (Table 1: 0.01; a drill's visible part is 0.002-0.006)
     volume_max_m3: 0.8        # V_max [m^3]
-    points_min: 50            # n_min: pixels of the cluster
+    points_min: 50            # n_min: pixels of the cluster, up to points_full_range_m
     points_max: 5000          # n_max
-    normal_std_min: 0.01      # sigma: flat walls have less spread of their unit normals
+    points_full_range_m: 3.0  # beyond this n_min falls as (this / range)^2 (0 = fixed n_min) [m]
+    points_min_far: 10        # ... but never below this many pixels
+    normal_std_min: 0.2       # sigma: flat walls have less spread of their unit normals (Table 1:
+                              # 0.01, which every wall patch exceeds at 8 mm range noise)
+    normal_std_max: 0.999     # more spread means no normals at all: a sliver (1 = off)
+    intensity_mean_min: 30.0  # cluster mean intensity; dim wall patches pass I_min pixel by pixel
+    height_max_m: 1.3         # world z extent; door frames, wall edges are taller (0 = off) [m]
   proposals:
     enabled: true             # merge clusters one camera view covers
     fov_wide_deg: 60.0        # PTZ horizontal field of view, widest zoom [deg]

@@ -96,6 +96,13 @@ void parse_filters(Section s, FilterOptions& f) {
   f.points_max = count(s, "points_max", f.points_max, 1, 10'000'000);
   if (f.points_max < f.points_min) s.fail("points_max", "must be >= points_min");
   f.normal_std_min = s.number("normal_std_min", f.normal_std_min, 0.0, 1.0);
+  f.points_full_range_m = s.number("points_full_range_m", f.points_full_range_m, 0.0, 1000.0);
+  f.points_min_far = count(s, "points_min_far", f.points_min_far, 0, 10'000'000);
+  if (f.points_min_far > f.points_min) s.fail("points_min_far", "must be <= points_min");
+  f.normal_std_max = s.number("normal_std_max", f.normal_std_max, 0.0, 1.0);
+  if (f.normal_std_max < f.normal_std_min) s.fail("normal_std_max", "must be >= normal_std_min");
+  f.intensity_mean_min = s.number("intensity_mean_min", f.intensity_mean_min, 0.0, 255.0);
+  f.height_max_m = s.number("height_max_m", f.height_max_m, 0.0, 100.0);
   s.finish();
 }
 

@@ -80,6 +80,7 @@ json cluster_json(const Cluster& c) {
           {"mean_intensity", c.mean_intensity},
           {"normal_std", c.normal_std},
           {"volume_m3", c.volume_m3},
+          {"thickness_ratio", c.thickness_ratio},
           {"range", c.range_m}};
 }
 

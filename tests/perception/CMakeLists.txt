@@ -13,6 +13,9 @@ sightline_test(perception_labeling_test
 sightline_test(perception_pipeline_test
   SOURCES pipeline_test.cpp
   LIBS sightline::sightline_perception)
+sightline_test(perception_cluster_filters_test
+  SOURCES cluster_filters_test.cpp
+  LIBS sightline::sightline_perception)
 # Counts allocations by replacing operator new, which sanitizers also replace.
 if(NOT SIGHTLINE_SANITIZE)
   sightline_test(perception_allocation_test

@@ -1,4 +1,5 @@
-// The perception: section: defaults are the paper's Table 1, the shipped sightline.yaml parses,
+// The perception: section: the shipped sightline.yaml holds the code defaults (Table 1 but for the
+// tuned cluster filters), config/table1.yaml the paper's filters; the files parse,
 // and bad values or unknown keys are errors naming the file, line and key.
 #include <gtest/gtest.h>
 
@@ -18,10 +19,11 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-TEST(PerceptionConfig, TheShippedFileHoldsTheTableOneDefaults) {
+TEST(PerceptionConfig, TheShippedFileHoldsTheDefaults) {
   const SightlineConfig c =
       load_config(std::string(SIGHTLINE_SOURCE_DIR) + "/config/sightline.yaml");
   const perception::PerceptionOptions& p = c.perception;
+  // The paper's Table 1 everywhere but the cluster filters.
   EXPECT_EQ(p.accumulation.window_scans, 10U);
   EXPECT_DOUBLE_EQ(p.accumulation.min_translation_m, 0.15);
   EXPECT_DOUBLE_EQ(p.accumulation.min_rotation_deg, 30.0);
@@ -32,12 +34,35 @@ TEST(PerceptionConfig, TheShippedFileHoldsTheTableOneDefaults) {
   EXPECT_DOUBLE_EQ(p.label.intensity_min, 25.0);
   EXPECT_DOUBLE_EQ(p.label.intensity_jump, 60.0);
   EXPECT_EQ(p.label.mode, perception::SegmentationMode::kFull);
-  EXPECT_DOUBLE_EQ(p.filter.volume_min_m3, 0.01);
-  EXPECT_DOUBLE_EQ(p.filter.volume_max_m3, 0.8);
-  EXPECT_EQ(p.filter.points_min, 50U);
-  EXPECT_EQ(p.filter.points_max, 5000U);
-  EXPECT_DOUBLE_EQ(p.filter.normal_std_min, 0.01);
   EXPECT_DOUBLE_EQ(p.proposals.unique_radius_m, 0.5);
+  // The filters tuned on the simulated missions (docs/simulation.md) are the code defaults.
+  const perception::FilterOptions defaults;
+  EXPECT_DOUBLE_EQ(p.filter.volume_min_m3, defaults.volume_min_m3);
+  EXPECT_DOUBLE_EQ(p.filter.volume_max_m3, defaults.volume_max_m3);
+  EXPECT_EQ(p.filter.points_min, defaults.points_min);
+  EXPECT_EQ(p.filter.points_max, defaults.points_max);
+  EXPECT_DOUBLE_EQ(p.filter.normal_std_min, defaults.normal_std_min);
+  EXPECT_DOUBLE_EQ(p.filter.points_full_range_m, defaults.points_full_range_m);
+  EXPECT_EQ(p.filter.points_min_far, defaults.points_min_far);
+  EXPECT_DOUBLE_EQ(p.filter.normal_std_max, defaults.normal_std_max);
+  EXPECT_DOUBLE_EQ(p.filter.intensity_mean_min, defaults.intensity_mean_min);
+  EXPECT_DOUBLE_EQ(p.filter.height_max_m, defaults.height_max_m);
+}
+
+TEST(PerceptionConfig, TableOneFileHoldsThePapersFilters) {
+  const SightlineConfig c = load_config(std::string(SIGHTLINE_SOURCE_DIR) + "/config/table1.yaml");
+  const perception::FilterOptions& f = c.perception.filter;
+  EXPECT_DOUBLE_EQ(f.volume_min_m3, 0.01);
+  EXPECT_DOUBLE_EQ(f.volume_max_m3, 0.8);
+  EXPECT_EQ(f.points_min, 50U);
+  EXPECT_EQ(f.points_max, 5000U);
+  EXPECT_DOUBLE_EQ(f.normal_std_min, 0.01);
+  // The additions are off: the filters are exactly the paper's three.
+  EXPECT_DOUBLE_EQ(f.points_full_range_m, 0.0);  // 50 points at every range
+  EXPECT_DOUBLE_EQ(f.normal_std_max, 1.0);
+  EXPECT_DOUBLE_EQ(f.intensity_mean_min, 0.0);
+  EXPECT_DOUBLE_EQ(f.height_max_m, 0.0);
+  EXPECT_DOUBLE_EQ(c.perception.label.intensity_min, 25.0);
 }
 
 TEST(PerceptionConfig, ParsesOverrides) {
@@ -60,6 +85,15 @@ TEST(PerceptionConfig, ErrorsNameFileLineAndKey) {
   EXPECT_NE(even.find("smooth_kernel_size"), std::string::npos) << even;
   const std::string mode = error_of("perception:\n  labeling:\n    segmentation: fancy\n");
   EXPECT_NE(mode.find("depth+intensity"), std::string::npos) << mode;
+  const std::string far =
+      error_of("perception:\n  filters:\n    points_min: 20\n    points_min_far: 30\n");
+  EXPECT_NE(far.find("test.yaml:4"), std::string::npos) << far;
+  EXPECT_NE(far.find("perception.filters.points_min_far"), std::string::npos) << far;
+  const std::string ceiling = error_of("perception:\n  filters:\n    normal_std_max: 0.1\n");
+  EXPECT_NE(ceiling.find("perception.filters.normal_std_max"), std::string::npos) << ceiling;
+  const std::string height = error_of("perception:\n  filters:\n    height_max_m: -1\n");
+  EXPECT_NE(height.find("test.yaml:3"), std::string::npos) << height;
+  EXPECT_NE(height.find("perception.filters.height_max_m"), std::string::npos) << height;
 }
 
 }  // namespace

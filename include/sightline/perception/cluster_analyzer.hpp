@@ -3,6 +3,8 @@
 // volume of the PCA-oriented box of the cluster's points (or the LiDAR-frame axis-aligned box,
 // by config) in [V_min, V_max], point count in [n_min, n_max], and the standard deviation of
 // the unit surface normals, sqrt(1 - |mean normal|^2), above sigma (a flat wall is near 0).
+// Optional additions, off with the paper's values: a point minimum that falls with range
+// squared, a maximum normal spread (no normals), a minimum mean intensity and a maximum height.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -49,12 +51,25 @@ struct Cluster {
   float mean_intensity = 0.0F;
   float normal_std = 0.0F;
   float range_m = 0.0F;
+  // sqrt(smallest / middle PCA eigenvalue): 0 for a plane, near 1 when the cluster is as thick
+  // as it is wide (reported for analysis; no filter uses it).
+  float thickness_ratio = 0.0F;
   bool passed = false;
   RejectedBy rejected_by = RejectedBy::kNone;
 };
 
 // Derives centre, extents, intensity, normal spread and range from the moments.
 void finish_statistics(const Eigen::Isometry3f& world_from_lidar, Cluster& cluster);
+
+// The point minimum at `range_m`: points_min, scaled by (points_full_range_m / range)^2 beyond
+// points_full_range_m, never below points_min_far.
+std::uint32_t points_min_at(const FilterOptions& options, double range_m);
+
+// Which filter rejects a cluster with these statistics (kNone: it passes). Checked in order:
+// points; volume (the box tests: volume, then height); normals (the surface tests: normal
+// spread in [normal_std_min, normal_std_max], then mean intensity). The names stay the three
+// of the replay interface.
+RejectedBy apply_filters(const FilterOptions& options, const Cluster& cluster);
 
 class ClusterAnalyzer {
  public:

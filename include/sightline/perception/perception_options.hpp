@@ -72,13 +72,29 @@ struct LabelOptions {
 
 enum class VolumeBox : std::uint8_t { kOriented, kAxisAligned };
 
+// Defaults tuned on the simulated missions (docs/simulation.md); the paper's Table 1 values are
+// in the comments and in config/table1.yaml.
 struct FilterOptions {
   VolumeBox volume_box = VolumeBox::kOriented;  // PCA box of the cluster's points
-  double volume_min_m3 = 0.01;
+  double volume_min_m3 = 0.001;                 // Table 1: 0.01 (drills, ropes are smaller)
   double volume_max_m3 = 0.8;
   std::uint32_t points_min = 50;
   std::uint32_t points_max = 5000;
-  double normal_std_min = 0.01;
+  double normal_std_min = 0.2;  // Table 1: 0.01, below the spread of any wall at 8 mm noise
+  // Range-scaled point minimum: an object's pixel count falls with range squared, so beyond
+  // points_full_range_m the minimum is points_min * (points_full_range_m / range)^2, but never
+  // below points_min_far. 0 keeps points_min at every range (Table 1).
+  double points_full_range_m = 3.0;
+  std::uint32_t points_min_far = 10;
+  // Upper bound on the normal spread: a cluster above it has (almost) no usable normals, a
+  // sliver one pixel wide, which says nothing about its shape. 1 = off (Table 1).
+  double normal_std_max = 0.999;
+  // Mean intensity of the cluster's pixels at least this: the labeling's I_min admits pixels
+  // one by one, so a patch of a dim wall just above I_min passes it. 0 = off (Table 1).
+  double intensity_mean_min = 30.0;
+  // Vertical extent (world z) at most this: door frames and wall edges span floor to head
+  // height, the SubT artifacts are at most ~1 m tall. 0 = off (Table 1).
+  double height_max_m = 1.3;
 };
 
 struct MergeOptions {

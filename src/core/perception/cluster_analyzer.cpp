@@ -55,6 +55,25 @@ void finish_statistics(const Eigen::Isometry3f& world_from_lidar, Cluster& c) {
   c.range_m = c.center_lidar.norm();
 }
 
+std::uint32_t points_min_at(const FilterOptions& o, double range_m) {
+  if (!(o.points_full_range_m > 0.0) || !(range_m > o.points_full_range_m)) return o.points_min;
+  const double scale = o.points_full_range_m / range_m;
+  const double scaled = std::ceil(o.points_min * scale * scale);
+  return std::max(o.points_min_far, std::min(o.points_min, static_cast<std::uint32_t>(scaled)));
+}
+
+RejectedBy apply_filters(const FilterOptions& o, const Cluster& c) {
+  const std::uint32_t points = c.moments.points;
+  if (points < points_min_at(o, c.range_m) || points > o.points_max) return RejectedBy::kPoints;
+  if (c.volume_m3 < o.volume_min_m3 || c.volume_m3 > o.volume_max_m3) return RejectedBy::kVolume;
+  if (o.height_max_m > 0.0 && c.extent_world.z() > o.height_max_m) return RejectedBy::kVolume;
+  if (!(c.normal_std > o.normal_std_min) || c.normal_std > o.normal_std_max) {
+    return RejectedBy::kNormals;
+  }
+  if (c.mean_intensity < o.intensity_mean_min) return RejectedBy::kNormals;
+  return RejectedBy::kNone;
+}
+
 ClusterAnalyzer::ClusterAnalyzer(const ProjectionOptions& /*projection*/, const LabelOptions& label,
                                  const FilterOptions& options)
     : options_(options),
@@ -113,6 +132,8 @@ void ClusterAnalyzer::analyze(const RangeImage& image, const std::vector<std::in
     Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver;
     solver.computeDirect(cov);
     axes_[i] = solver.eigenvectors().cast<float>();
+    const Eigen::Vector3d eigen = solver.eigenvalues().cwiseMax(0.0);  // ascending
+    c.thickness_ratio = eigen(1) > 0.0 ? static_cast<float>(std::sqrt(eigen(0) / eigen(1))) : 0.0F;
     obb_min_[i] = Eigen::Vector3f(1e30F, 1e30F, 1e30F);
     obb_max_[i] = -obb_min_[i];
   }
@@ -129,16 +150,8 @@ void ClusterAnalyzer::analyze(const RangeImage& image, const std::vector<std::in
     c.obb_extent = (obb_max_[i] - obb_min_[i]).cwiseMax(0.0F);
     const Eigen::Vector3f aabb = (c.moments.lidar_max - c.moments.lidar_min).cwiseMax(0.0F);
     c.volume_m3 = options_.volume_box == VolumeBox::kOriented ? c.obb_extent.prod() : aabb.prod();
-    c.rejected_by = RejectedBy::kNone;
-    if (mode_ == SegmentationMode::kFull) {
-      if (c.moments.points < options_.points_min || c.moments.points > options_.points_max) {
-        c.rejected_by = RejectedBy::kPoints;
-      } else if (c.volume_m3 < options_.volume_min_m3 || c.volume_m3 > options_.volume_max_m3) {
-        c.rejected_by = RejectedBy::kVolume;
-      } else if (!(c.normal_std > options_.normal_std_min)) {
-        c.rejected_by = RejectedBy::kNormals;
-      }
-    }
+    c.rejected_by =
+        mode_ == SegmentationMode::kFull ? apply_filters(options_, c) : RejectedBy::kNone;
     c.passed = c.rejected_by == RejectedBy::kNone;
   }
 }
