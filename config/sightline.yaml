@@ -34,6 +34,7 @@ threads:
   packet_queue: 4096        # receiver -> loop slots (about 5 s of VLP-16 packets); oldest dropped
   pose_queue: 1024          # odometry -> loop slots; oldest dropped
   output_queue: 1024        # loop -> output thread records; oldest dropped
+  proposal_queue: 1024      # loop -> PTZ thread (planner) proposals; oldest dropped
   ready_timeout_s: 5.0      # READY=1 to systemd after the first packet, or after this long [s]
 
 outputs:
@@ -63,6 +64,28 @@ head:
   device: /dev/ttyPTZ          # serial device or udev symlink ("" = the profile's link.device);
                                # absent at start-up: the daemon runs on and reconnects with backoff
   baud: 0                      # 0 = the profile's link.baud; else 1200..115200
+
+# --- waypoint planner: what the PTZ camera looks at next (sightlined's PTZ thread and
+# `sightline replay`; include/sightline/planner/waypoint_planner.hpp) ---
+planner:
+  image_fraction: 0.5          # share of the image width an object should span (sets the zoom)
+  min_unobserved_voxels: 4     # fewer unseen voxels in the object's box: already observed, skip
+  max_range_m: 60.0            # farther proposals are not worth a look [m]
+  frustum_rays_h: 64           # rays cast across the camera view when marking it observed
+  frustum_rays_v: 36           # ... and down it
+  frustum_max_range_m: 40.0    # marking stops here even if the LiDAR saw farther [m]
+  mark_band_m: 1.0             # depth band in front of the seen surface that is marked too [m]
+  resolved_range_wide_m: 3.5   # a capture observes surfaces up to this range at the widest zoom,
+                               # farther in proportion to the magnification [m]
+  map:
+    voxel_size_m: 0.2          # observed-voxel map resolution [m]
+    capacity: 262144           # voxels held (preallocated); the oldest are evicted beyond
+    evict_fraction: 0.125      # share of the oldest voxels dropped per eviction pass
+  queue:
+    capacity: 64               # pending waypoints (preallocated)
+    stale_after_s: 10.0        # a waypoint older than this is dropped, not visited [s]
+    order: nearest_first       # nearest_first | oldest_first
+    merge_margin_deg: 1.0      # a proposal merges into a queued view only this far inside its edge [deg]
 
 # --- perception: accumulation to object proposals (docs/perception.md); the paper's Table 1 but
 # for the tuned cluster filters ---

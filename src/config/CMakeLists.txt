@@ -8,7 +8,9 @@ sightline_library(sightline_config
     daemon_config.cpp
     perception_config.cpp
     daemon_head_config.cpp
-  PUBLIC_DEPS sightline::sightline_velodyne yaml-cpp)
+    planner_config.cpp
+    perception_fields.cpp
+  PUBLIC_DEPS sightline::sightline_velodyne sightline::sightline_planner yaml-cpp)
 
 # PTZ head profiles (config/heads/*.yaml).
 sightline_library(sightline_head_config

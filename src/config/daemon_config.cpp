@@ -34,6 +34,8 @@ void parse_threads(Section s, ThreadsConfig& c) {
   c.pose_queue = static_cast<std::uint32_t>(s.integer("pose_queue", d.pose_queue, 16, 1 << 20));
   c.output_queue =
       static_cast<std::uint32_t>(s.integer("output_queue", d.output_queue, 16, 1 << 20));
+  c.proposal_queue =
+      static_cast<std::uint32_t>(s.integer("proposal_queue", d.proposal_queue, 16, 1 << 20));
   c.ready_timeout_s = s.number("ready_timeout_s", d.ready_timeout_s, 0.0, 600.0);
   s.finish();
 }

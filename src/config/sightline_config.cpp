@@ -10,6 +10,7 @@ SightlineConfig parse_config(Section root) {
   c.daemon = parse_daemon_config(root);
   c.perception = parse_perception_config(root.child("perception"));
   c.head = parse_daemon_head_config(root.child("head"));
+  c.planner = parse_planner_config(root.child("planner"));
   root.finish();
   return c;
 }

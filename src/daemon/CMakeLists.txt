@@ -18,9 +18,8 @@ sightline_library(sightline_daemon_runtime
     signal_waiter.cpp
     cycle_stats.cpp
     rotating_file.cpp
-    tum_line.cpp
     odometry_receiver.cpp
-  PUBLIC_DEPS Boost::headers fmt::fmt Threads::Threads
+  PUBLIC_DEPS Boost::headers fmt::fmt Threads::Threads sightline::sightline_perception
   PRIVATE_DEPS PkgConfig::LIBSYSTEMD)
 
 sightline_library(sightline_daemon_app
@@ -34,6 +33,7 @@ sightline_library(sightline_daemon_app
     effective_config.cpp
     perception_stage.cpp
     ptz_stage.cpp
+    config_reload.cpp
   PUBLIC_DEPS
     sightline::sightline_daemon_runtime
     sightline::sightline_velodyne

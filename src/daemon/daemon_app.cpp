@@ -8,6 +8,7 @@
 #include <memory>
 #include <thread>
 
+#include "sightline/daemon/config_reload.hpp"
 #include "sightline/daemon/health_report.hpp"
 #include "sightline/daemon/odometry_receiver.hpp"
 #include "sightline/daemon/output_writer.hpp"
@@ -51,7 +52,7 @@ struct Runtime {
       : packets(d.threads.packet_queue),
         poses(d.threads.pose_queue),
         outputs(d.threads.output_queue),
-        proposals(d.threads.output_queue),
+        proposals(d.threads.proposal_queue),
         settled(64) {}
   RunState run_state;
   DropOldestQueue<PacketSlot> packets;
@@ -60,6 +61,7 @@ struct Runtime {
   DropOldestQueue<ProposalRecord> proposals;  // loop -> PTZ thread
   DropOldestQueue<HeadSettledEvent> settled;  // PTZ -> detector thread (a later issue)
   PtzShared ptz;
+  PerceptionTunables tunables;  // main thread (SIGHUP) -> real-time loop
   LatestPose latest_pose;
   LoopShared loop;
   ReceiverCounters receiver;
@@ -131,7 +133,7 @@ int run_daemon(const DaemonOptions& options) {
 
   // Perception runs inside the loop through the FrameStage seam; the tee copies each proposal
   // into the PTZ thread's queue (planner + head driver, ptz_stage.hpp).
-  auto perception_stage = std::make_unique<PerceptionStage>(cfg.perception);
+  auto perception_stage = std::make_unique<PerceptionStage>(cfg.perception, &rt->tunables);
   ProposalTee proposal_tee(*perception_stage, rt->proposals);
   FrameStage* stage = &proposal_tee;
   std::unique_ptr<PtzStage> ptz;
@@ -147,6 +149,7 @@ int run_daemon(const DaemonOptions& options) {
     po.head = config::load_head_config(cfg.head.profile);
     if (!cfg.head.device.empty()) po.head.link.device = cfg.head.device;
     if (cfg.head.baud != 0) po.head.link.baud = cfg.head.baud;
+    po.planner = cfg.planner;
     po.out_folder = d.outputs.folder;
     po.max_file_bytes = d.outputs.max_file_bytes;
     po.keep_files = d.outputs.keep_files;
@@ -160,10 +163,10 @@ int run_daemon(const DaemonOptions& options) {
   loop_options.position_port = cfg.sensor.position_port;
   loop_options.cycle_us = d.threads.cycle_us;
   RealTimeLoop loop(loop_options, LoopQueues{rt->packets, rt->poses, rt->outputs}, stage, rt->loop);
-  HealthReport health(HealthSources{rt->loop, rt->receiver, rt->packets, rt->poses, rt->outputs,
-                                    rt->latest_pose,
-                                    odometry_udp ? &odometry_udp->counters() : nullptr,
-                                    &writer.counters(), stage != nullptr, &rt->ptz});
+  HealthReport health(
+      HealthSources{rt->loop, rt->receiver, rt->packets, rt->poses, rt->outputs, rt->latest_pose,
+                    odometry_udp ? &odometry_udp->counters() : nullptr, &writer.counters(),
+                    stage != nullptr, &rt->ptz, &rt->proposals, &rt->tunables});
   spdlog::info("sightlined: {} input{}, outputs in {}, metrics {}", source->kind(),
                replay ? " " + options.replay_pcap : "", d.outputs.folder,
                statsd ? d.metrics.target : "off");
@@ -232,6 +235,8 @@ int run_daemon(const DaemonOptions& options) {
   auto next_status = Clock::now();
   std::optional<Clock::time_point> done_since;
   int exit_code = 0;
+  perception::PerceptionOptions running_perception = cfg.perception;
+  std::uint32_t tunables_logged = 0;
   while (true) {
     const SignalEvent ev = signals.wait_for(tick);
     if (ev == SignalEvent::kShutdown) {
@@ -240,16 +245,14 @@ int run_daemon(const DaemonOptions& options) {
     }
     if (ev == SignalEvent::kReload) {
       run_state.request_reload();
-      try {
-        const config::SightlineConfig fresh = config::load_config(options.config_path);
-        metrics_interval_s.store(fresh.daemon.metrics.interval_s);
-        spdlog::info(
-            "SIGHUP: {} re-read; metrics.interval_s = {} s applied (other keys need a "
-            "restart in this build)",
-            options.config_path, fresh.daemon.metrics.interval_s);
-      } catch (const std::exception& e) {
-        spdlog::error("SIGHUP: configuration rejected, keeping the running one: {}", e.what());
-      }
+      reload_config(options.config_path,
+                    ReloadTargets{running_perception, rt->tunables, metrics_interval_s});
+    }
+    const std::uint32_t tunables_now = rt->tunables.applied_version.load(std::memory_order_acquire);
+    if (tunables_now != tunables_logged) {
+      tunables_logged = tunables_now;
+      spdlog::info("perception: reloaded tunables (version {}) in effect from frame {}",
+                   tunables_now, rt->tunables.applied_at_frame.load(std::memory_order_relaxed));
     }
     const auto now = Clock::now();
     if (!ready && (rt->loop.first_packet.load() ||

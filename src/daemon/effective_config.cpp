@@ -36,8 +36,9 @@ void print_effective_config(const config::SightlineConfig& c) {
   print_thread("metrics", t.metrics);
   fmt::print("  lock_memory: {}\n  prefault_stack_kib: {}\n  cycle_us: {}\n", t.lock_memory,
              t.prefault_stack_kib, t.cycle_us);
-  fmt::print("  packet_queue: {}\n  pose_queue: {}\n  output_queue: {}\n  ready_timeout_s: {}\n",
-             t.packet_queue, t.pose_queue, t.output_queue, t.ready_timeout_s);
+  fmt::print("  packet_queue: {}\n  pose_queue: {}\n  output_queue: {}\n  proposal_queue: {}\n",
+             t.packet_queue, t.pose_queue, t.output_queue, t.proposal_queue);
+  fmt::print("  ready_timeout_s: {}\n", t.ready_timeout_s);
   const auto& o = c.daemon.outputs;
   fmt::print(
       "outputs:\n  folder: {}\n  max_file_bytes: {}\n  keep_files: {}\n  udp_target: \"{}\"\n",
@@ -54,6 +55,19 @@ void print_effective_config(const config::SightlineConfig& c) {
   const auto& h = c.head;
   fmt::print("head:\n  enabled: {}\n  profile: {}\n  device: \"{}\"\n  baud: {}\n", h.enabled,
              h.profile, h.device, h.baud);
+  const auto& p = c.planner;
+  fmt::print("planner:\n  image_fraction: {}\n  min_unobserved_voxels: {}\n  max_range_m: {}\n",
+             p.image_fraction, p.min_unobserved_voxels, p.max_range_m);
+  fmt::print("  frustum_rays_h: {}\n  frustum_rays_v: {}\n  frustum_max_range_m: {}\n",
+             p.frustum_rays_h, p.frustum_rays_v, p.frustum_max_range_m);
+  fmt::print("  mark_band_m: {}\n  resolved_range_wide_m: {}\n", p.mark_band_m,
+             p.resolved_range_wide_m);
+  fmt::print("  map: {{voxel_size_m: {}, capacity: {}, evict_fraction: {}}}\n", p.map.voxel_size_m,
+             p.map.capacity, p.map.evict_fraction);
+  fmt::print("  queue: {{capacity: {}, stale_after_s: {}, order: {}, merge_margin_deg: {}}}\n",
+             p.queue.capacity, p.queue.stale_after_s,
+             p.queue.order == planner::QueueOrder::kNearestFirst ? "nearest_first" : "oldest_first",
+             p.queue.merge_margin_deg);
 }
 
 }  // namespace sightline::daemon

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "sightline/daemon/perception_stage.hpp"
 #include "sightline/daemon/ptz_stage.hpp"
 
 namespace sightline::daemon {
@@ -74,6 +75,11 @@ void HealthReport::add_metrics(StatsdBatcher& b) {
   b.gauge("queue.depth", static_cast<double>(oq.depth), "queue:outputs");
   counter(b, "queue.drops", poq.drops(), last_pose_drop_, "queue:poses");
   counter(b, "queue.drops", oq.drops(), last_out_drop_, "queue:outputs");
+  if (s_.proposal_queue != nullptr) {
+    const QueueCounters prq = s_.proposal_queue->counters();
+    b.gauge("queue.depth", static_cast<double>(prq.depth), "queue:proposals");
+    counter(b, "queue.drops", prq.drops(), last_proposal_drop_, "queue:proposals");
+  }
 
   if (const auto pose = s_.latest_pose.load()) {
     b.gauge("odometry.age_ms", (steady_now_s() - pose->received_s) * 1000.0);
@@ -86,6 +92,10 @@ void HealthReport::add_metrics(StatsdBatcher& b) {
   if (s_.perception_wired) {
     counter(b, "scans.no_pose", s_.loop.rejected_scans.load(std::memory_order_relaxed),
             last_no_pose_);
+    if (s_.tunables != nullptr) {
+      b.gauge("perception.tunables_version",
+              static_cast<double>(s_.tunables->applied_version.load(std::memory_order_relaxed)));
+    }
     if (const auto lat = s_.loop.stages.load()) {
       for (int i = 0; i < lat->count; ++i) {
         const std::string tag = std::string("stage:") + lat->names[i].data();

@@ -9,7 +9,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "sightline/daemon/tum_line.hpp"
+#include "sightline/perception/tum_parser.hpp"
 
 namespace sightline::daemon {
 
@@ -62,13 +62,13 @@ void OdometryUdpReceiver::handle_datagram(std::string_view text, double received
     const auto nl = text.find('\n');
     const std::string_view line = text.substr(0, nl);
     text = nl == std::string_view::npos ? std::string_view{} : text.substr(nl + 1);
-    PoseSample pose;
-    const TumLine kind = parse_tum_line(line, pose);
-    if (kind == TumLine::kSkip) continue;
-    if (kind == TumLine::kMalformed) {
+    const perception::TumLineResult parsed = perception::parse_tum_line(line);
+    if (parsed.status == perception::TumLineStatus::kEmpty) continue;
+    if (parsed.status != perception::TumLineStatus::kPose) {
       counters_.malformed_lines.fetch_add(1, std::memory_order_relaxed);
       continue;
     }
+    PoseSample pose = to_pose_sample(parsed.pose);
     if (last_t_ && pose.t_s <= *last_t_) {
       counters_.out_of_order.fetch_add(1, std::memory_order_relaxed);
       continue;

@@ -21,8 +21,23 @@ std::array<double, 3> to_array(const Eigen::Vector3f& v) {
 
 }  // namespace
 
-PerceptionStage::PerceptionStage(const perception::PerceptionOptions& options)
-    : pipeline_(std::make_unique<perception::FramePipeline>(options)), poses_(options.poses) {}
+PerceptionStage::PerceptionStage(const perception::PerceptionOptions& options,
+                                 PerceptionTunables* tunables)
+    : pipeline_(std::make_unique<perception::FramePipeline>(options)),
+      tunables_(tunables),
+      poses_(options.poses) {}
+
+void PerceptionStage::apply_new_tunables() {
+  if (tunables_ == nullptr) return;
+  const std::uint32_t version = tunables_->next.version();
+  if (version == applied_version_) return;
+  const std::optional<perception::PerceptionOptions> next = tunables_->next.load();
+  if (!next) return;  // overlapped a store: next cycle
+  pipeline_->retune(*next);
+  applied_version_ = version;
+  tunables_->applied_at_frame.store(frames_, std::memory_order_relaxed);
+  tunables_->applied_version.store(version, std::memory_order_release);
+}
 
 void PerceptionStage::add_pose(const PoseSample& p) {
   perception::TimedPose pose;
@@ -38,6 +53,7 @@ void PerceptionStage::add_scan(const Scan& scan, OutputSink&) {
 }
 
 bool PerceptionStage::run_frame_if_due(OutputSink& out) {
+  apply_new_tunables();  // between frames: the previous one is done, the next not started
   if (!pipeline_->frame_due()) return false;
   const std::int64_t start = monotonic_ns();
   const perception::FrameResult& r = pipeline_->process_frame([this](perception::Stage stage,

@@ -7,7 +7,8 @@
 #include <stdexcept>
 #include <thread>
 
-#include "sightline/daemon/tum_line.hpp"
+#include "sightline/daemon/odometry_receiver.hpp"
+#include "sightline/perception/tum_parser.hpp"
 
 namespace sightline::daemon {
 
@@ -20,13 +21,12 @@ ReplayOdometry::ReplayOdometry(const std::string& tum_path, double lookahead_s)
   }
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
-    PoseSample pose;
-    const char* why = "";
-    const TumLine kind = parse_tum_line(line, pose, &why);
-    if (kind == TumLine::kSkip) continue;
-    if (kind == TumLine::kMalformed) {
-      throw std::runtime_error(fmt::format("{}:{}: {}", tum_path, number, why));
+    const perception::TumLineResult parsed = perception::parse_tum_line(line);
+    if (parsed.status == perception::TumLineStatus::kEmpty) continue;
+    if (parsed.status != perception::TumLineStatus::kPose) {
+      throw std::runtime_error(fmt::format("{}:{}: {}", tum_path, number, parsed.problem));
     }
+    const PoseSample pose = to_pose_sample(parsed.pose);
     if (!poses_.empty() && pose.t_s <= poses_.back().t_s) {
       throw std::runtime_error(
           fmt::format("{}:{}: time {:.6f} does not increase", tum_path, number, pose.t_s));

@@ -114,7 +114,7 @@ void run_replay(const ReplayArgs& args) {
 
   const std::string head_file = replay_head_profile(args.head, args.config);
   const config::HeadConfig head = config::load_head_config(head_file);
-  ReplayPlanner replay_planner(head.model, planner::PlannerConfig{});
+  ReplayPlanner replay_planner(head.model, cfg.planner);
   fmt::print(stderr, "planner: head profile {} ({})\n", head_file, head.name);
 
   std::ofstream proposals_out(args.out + "/proposals.jsonl");

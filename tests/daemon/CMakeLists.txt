@@ -37,4 +37,9 @@ if(TARGET sightline)
     SOURCES sightlined_ptz_test.cpp
     LIBS sightline::sightline_ptz_sim sightline::sightline_head_config nlohmann_json::nlohmann_json)
   add_dependencies(sightlined_ptz_test sightlined sightline)
+  # SIGHUP on a running daemon: a bad file rejected, a good one retuning perception live.
+  sightline_test(sightlined_reload_test
+    SOURCES sightlined_reload_test.cpp
+    LIBS nlohmann_json::nlohmann_json)
+  add_dependencies(sightlined_reload_test sightlined sightline)
 endif()

@@ -7,30 +7,39 @@
 #include <chrono>
 #include <thread>
 
-#include "sightline/daemon/tum_line.hpp"
-
 namespace sightline::daemon {
 namespace {
 
 namespace asio = boost::asio;
 using asio::ip::udp;
 
-TEST(TumLine, ParsesValidatesAndSkips) {
+// Each line of a datagram goes through perception::parse_tum_line, the rule `sightline replay`
+// applies to TUM files: blank and '#' lines are skipped, anything but a unit-quaternion pose of
+// eight finite numbers is counted as malformed.
+TEST(OdometryUdpReceiver, AppliesPerceptionsTumLineRule) {
+  LatestPose latest;
+  DropOldestQueue<PoseSample> queue(16);
+  OdometryUdpReceiver rx({"127.0.0.1", 0, ""}, latest, &queue);
+  rx.handle_datagram(
+      "# t x y z qx qy qz qw\n\n"
+      "1700000000.5 1 2 3 0 0 0 1  # trailing comment\n"
+      "1700000001 1 2 3 0 0 0\n"          // 7 fields
+      "1700000002 1 2 3 0 0 0 2\n"        // |q| = 2
+      "1700000003 1 2 nan 0 0 0 1\n"      // not finite
+      "1700000004 1 2 3 0 0 0 1 9\n"      // 9 fields
+      "1700000005 4 5 6 0 0 0.0003 1\n",  // |q| - 1 below the 1e-3 tolerance: renormalised
+      7.0);
+  EXPECT_EQ(rx.counters().poses.load(), 2U);
+  EXPECT_EQ(rx.counters().malformed_lines.load(), 4U);
   PoseSample p;
-  EXPECT_EQ(parse_tum_line("1700000000.5 1 2 3 0 0 0 1", p), TumLine::kPose);
+  ASSERT_TRUE(queue.pop(p));
   EXPECT_DOUBLE_EQ(p.t_s, 1700000000.5);
   EXPECT_DOUBLE_EQ(p.z_m, 3.0);
   EXPECT_DOUBLE_EQ(p.qw, 1.0);
-  EXPECT_EQ(parse_tum_line("  # comment", p), TumLine::kSkip);
-  EXPECT_EQ(parse_tum_line("", p), TumLine::kSkip);
-  const char* why = nullptr;
-  EXPECT_EQ(parse_tum_line("1 2 3 4 0 0 0", p, &why), TumLine::kMalformed);
-  EXPECT_NE(std::string(why).find("fewer than 8"), std::string::npos);
-  EXPECT_EQ(parse_tum_line("1 2 3 4 0 0 0 2", p, &why), TumLine::kMalformed);
-  EXPECT_NE(std::string(why).find("unit"), std::string::npos);
-  EXPECT_EQ(parse_tum_line("1 2 x 4 0 0 0 1", p), TumLine::kMalformed);
-  EXPECT_EQ(parse_tum_line("1 2 3 4 0 0 0 1 9", p), TumLine::kMalformed);
-  EXPECT_EQ(parse_tum_line("1 2 3 nan 0 0 0 1", p), TumLine::kMalformed);
+  ASSERT_TRUE(queue.pop(p));
+  EXPECT_DOUBLE_EQ(p.x_m, 4.0);
+  EXPECT_NEAR(p.qx * p.qx + p.qy * p.qy + p.qz * p.qz + p.qw * p.qw, 1.0, 1e-12);
+  EXPECT_GT(p.qz, 0.0);
 }
 
 TEST(OdometryUdpReceiver, HandlesLinesOrderAndGarbage) {

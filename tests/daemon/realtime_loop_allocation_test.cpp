@@ -62,7 +62,9 @@ TEST(RealTimeLoopAllocations, SteadyStateCyclesAllocateNothing) {
 }
 
 // The same with the perception FramePipeline wired in: poses arrive through the pose queue,
-// scans enter the window, and 2 Hz frames (sensor time) run inside loop cycles.
+// scans enter the window, and 2 Hz frames (sensor time) run inside loop cycles. Half-way, a
+// SIGHUP's new tunables (every component made speckle) reach the loop through the seqlock and
+// are applied between frames, without an allocation either.
 TEST(RealTimeLoopAllocations, CyclesWithThePerceptionStageAllocateNothing) {
   const auto packets =
       test::data_packets(test::read_ethernet_udp(test::real_capture_path("velodyne_vlp16.pcap")));
@@ -70,7 +72,8 @@ TEST(RealTimeLoopAllocations, CyclesWithThePerceptionStageAllocateNothing) {
   auto pose_q = std::make_unique<DropOldestQueue<PoseSample>>(256);
   auto out_q = std::make_unique<DropOldestQueue<OutputRecord>>(256);
   auto shared = std::make_unique<LoopShared>();
-  auto stage = std::make_unique<PerceptionStage>(perception::PerceptionOptions{});
+  auto tunables = std::make_unique<PerceptionTunables>();
+  auto stage = std::make_unique<PerceptionStage>(perception::PerceptionOptions{}, tunables.get());
   auto loop = std::make_unique<RealTimeLoop>(LoopOptions{}, LoopQueues{*packet_q, *pose_q, *out_q},
                                              stage.get(), *shared);
   auto slot = std::make_unique<PacketSlot>();
@@ -82,6 +85,9 @@ TEST(RealTimeLoopAllocations, CyclesWithThePerceptionStageAllocateNothing) {
   bool have_t0 = false;
   double next_pose_t = 0.0;
   std::size_t frames = 0;
+  std::uint64_t clusters_before_reload = 0;
+  std::uint64_t clusters_after_reload = 0;
+  std::size_t frames_after_reload = 0;
   const auto feed = [&](int pass) {
     // Poses (a slow walk along x) up to the end of this pass plus a margin.
     while (have_t0 && next_pose_t < t0 + (pass + 1) * span_s + 0.2) {
@@ -107,7 +113,13 @@ TEST(RealTimeLoopAllocations, CyclesWithThePerceptionStageAllocateNothing) {
       if (i % 8 == 7) {
         loop->cycle();
         while (out_q->consume_one([&](const OutputRecord& r) {
-          if (r.kind == OutputKind::kFrame) ++frames;
+          if (r.kind == OutputKind::kFrame) {
+            ++frames;
+            const bool reloaded = tunables->applied_version.load() > 0 &&
+                                  r.frame.frame >= tunables->applied_at_frame.load();
+            (reloaded ? clusters_after_reload : clusters_before_reload) += r.frame.clusters;
+            frames_after_reload += reloaded;
+          }
           if (r.kind == OutputKind::kScan && !have_t0) {
             // Pass 0's scan starts about where the capture does.
             t0 = r.scan.start_time_s;
@@ -125,10 +137,18 @@ TEST(RealTimeLoopAllocations, CyclesWithThePerceptionStageAllocateNothing) {
                         << pose_q->counters().pushed;
   const std::size_t frames_before = frames;
   const std::size_t before = test::allocation_count();
-  for (int pass = 12; pass < 40; ++pass) feed(pass);
+  for (int pass = 12; pass < 26; ++pass) feed(pass);
+  perception::PerceptionOptions speckle_only;
+  speckle_only.label.min_cluster_points = 100'000;
+  tunables->next.store(speckle_only);  // the main thread's side of a SIGHUP
+  for (int pass = 26; pass < 40; ++pass) feed(pass);
   const std::size_t after = test::allocation_count();
   EXPECT_EQ(after - before, 0U) << "allocations in real-time loop cycles with perception";
   EXPECT_GE(frames - frames_before, 4U);
+  EXPECT_EQ(tunables->applied_version.load(), 1U);
+  EXPECT_GE(frames_after_reload, 2U);
+  EXPECT_GT(clusters_before_reload, 0U);
+  EXPECT_EQ(clusters_after_reload, 0U);
   EXPECT_EQ(stage->rejected_poses(), 0U);
 }
 

@@ -13,6 +13,9 @@ sightline_test(perception_labeling_test
 sightline_test(perception_pipeline_test
   SOURCES pipeline_test.cpp
   LIBS sightline::sightline_perception)
+sightline_test(perception_retune_test
+  SOURCES retune_test.cpp
+  LIBS sightline::sightline_perception)
 sightline_test(perception_cluster_filters_test
   SOURCES cluster_filters_test.cpp
   LIBS sightline::sightline_perception)

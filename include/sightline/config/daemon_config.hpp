@@ -29,7 +29,8 @@ struct ThreadsConfig {
   std::uint32_t packet_queue = 4096;
   std::uint32_t pose_queue = 1024;
   std::uint32_t output_queue = 1024;
-  double ready_timeout_s = 5.0;  // READY=1 after the first packet or this long
+  std::uint32_t proposal_queue = 1024;  // loop -> PTZ thread (planner) proposals
+  double ready_timeout_s = 5.0;         // READY=1 after the first packet or this long
 };
 
 struct OutputsConfig {

@@ -5,6 +5,7 @@
 
 #include "sightline/config/daemon_config.hpp"
 #include "sightline/config/daemon_head_config.hpp"
+#include "sightline/config/planner_config.hpp"
 #include "sightline/config/sensor_config.hpp"
 #include "sightline/perception/perception_options.hpp"
 
@@ -16,6 +17,7 @@ struct SightlineConfig {
   DaemonConfig daemon;                       // threads, outputs, metrics, odometry_udp
   perception::PerceptionOptions perception;  // perception: (src/config/perception_config.cpp)
   DaemonHeadConfig head;                     // head: (src/config/daemon_head_config.cpp)
+  planner::PlannerConfig planner;            // planner: (src/config/planner_config.cpp)
 };
 
 // Throws ConfigError naming file, line and key for any invalid or unknown key.

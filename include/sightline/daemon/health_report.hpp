@@ -15,7 +15,8 @@
 
 namespace sightline::daemon {
 
-struct PtzShared;  // ptz_stage.hpp
+struct PtzShared;           // ptz_stage.hpp
+struct PerceptionTunables;  // perception_stage.hpp
 
 struct HealthSources {
   const LoopShared& loop;
@@ -28,6 +29,8 @@ struct HealthSources {
   const OutputCounters* outputs;         // null until the writer exists
   bool perception_wired = false;
   const PtzShared* ptz = nullptr;  // null: no PTZ thread (head.enabled: false)
+  const DropOldestQueue<ProposalRecord>* proposal_queue = nullptr;  // loop -> PTZ thread
+  const PerceptionTunables* tunables = nullptr;  // SIGHUP reloads the loop has applied
 };
 
 class HealthReport {
@@ -51,7 +54,7 @@ class HealthReport {
   std::uint64_t last_packets_ = 0, last_malformed_ = 0, last_lost_ = 0, last_dropped_ = 0;
   std::uint64_t last_scans_ = 0, last_frames_ = 0, last_proposals_ = 0, last_overruns_ = 0;
   std::uint64_t last_pose_ = 0, last_pose_drop_ = 0, last_out_drop_ = 0, last_odom_bad_ = 0;
-  std::uint64_t last_no_pose_ = 0;
+  std::uint64_t last_no_pose_ = 0, last_proposal_drop_ = 0;
   std::uint64_t last_ptz_moves_ = 0, last_ptz_errors_ = 0, last_ptz_reconnects_ = 0;
   std::uint64_t scans_for_rate_ = 0, frames_for_rate_ = 0;
 };

@@ -13,8 +13,24 @@
 #include "sightline/daemon/drop_oldest_queue.hpp"
 #include "sightline/daemon/seqlock.hpp"
 #include "sightline/daemon/signal_waiter.hpp"
+#include "sightline/perception/pose.hpp"
 
 namespace sightline::daemon {
+
+// A pose parsed by perception::parse_tum_line (the one rule for a TUM line, shared with the
+// replay command) as the daemon's plain-data seqlock/queue payload.
+inline PoseSample to_pose_sample(const perception::TimedPose& p) {
+  PoseSample s;
+  s.t_s = p.time_s;
+  s.x_m = p.position.x();
+  s.y_m = p.position.y();
+  s.z_m = p.position.z();
+  s.qx = p.rotation.x();
+  s.qy = p.rotation.y();
+  s.qz = p.rotation.z();
+  s.qw = p.rotation.w();
+  return s;
+}
 
 struct OdometryCounters {
   std::atomic<std::uint64_t> datagrams{0};

@@ -5,6 +5,7 @@
 // output queue. Runs on the real-time thread: all buffers are sized at construction.
 
 #include <array>
+#include <atomic>
 #include <cstdint>
 #include <memory>
 
@@ -14,9 +15,21 @@
 
 namespace sightline::daemon {
 
+// Main thread -> real-time loop: the perception options of the last accepted SIGHUP (already
+// merged by perception::with_tunables). The main thread stores into the seqlock; the loop
+// checks its version once per cycle and, between frames, hands a copy to
+// FramePipeline::retune: no lock, no allocation, and a torn read is retried next cycle.
+struct PerceptionTunables {
+  SeqLock<perception::PerceptionOptions> next;
+  std::atomic<std::uint32_t> applied_version{0};   // the seqlock version now in effect
+  std::atomic<std::uint64_t> applied_at_frame{0};  // index of the first frame that used it
+};
+
 class PerceptionStage : public FrameStage {
  public:
-  explicit PerceptionStage(const perception::PerceptionOptions& options);
+  // `tunables` may be null (no live reload).
+  explicit PerceptionStage(const perception::PerceptionOptions& options,
+                           PerceptionTunables* tunables = nullptr);
 
   std::string_view name() const override { return "perception"; }
   void add_pose(const PoseSample& pose) override;
@@ -43,8 +56,11 @@ class PerceptionStage : public FrameStage {
     }
   };
   static void percentiles(const Ring& ring, float& p50, float& p99);
+  void apply_new_tunables();
 
   std::unique_ptr<perception::FramePipeline> pipeline_;
+  PerceptionTunables* tunables_;
+  std::uint32_t applied_version_ = 0;
   perception::PoseBuffer poses_;
   std::array<Ring, perception::kStageCount> stage_ms_{};
   Ring total_ms_;

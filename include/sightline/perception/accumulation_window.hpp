@@ -54,6 +54,8 @@ struct WorldToLidar {
 class AccumulationWindow {
  public:
   explicit AccumulationWindow(const AccumulationOptions& options);
+  // New thresholds (d_min, theta_min, deskew, f); the sizes must be the constructor's.
+  void retune(const AccumulationOptions& options) { options_ = options; }
 
   // Admits the scan if the robot moved enough; `scan_pose` is the pose at the scan's end time.
   Admission offer(const Scan& scan, const PoseBuffer& poses, TimedPose& scan_pose);

@@ -75,6 +75,11 @@ class ClusterAnalyzer {
  public:
   ClusterAnalyzer(const ProjectionOptions& projection, const LabelOptions& label,
                   const FilterOptions& options);
+  // New filter bounds and mode; label.max_clusters must be the constructor's.
+  void retune(const LabelOptions& label, const FilterOptions& options) {
+    options_ = options;
+    mode_ = label.mode;
+  }
 
   // Fills clusters[0 .. cluster_count) from the labels (ids 1..cluster_count) and applies the
   // filters (only in SegmentationMode::kFull; else every cluster passes).

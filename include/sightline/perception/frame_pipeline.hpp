@@ -67,6 +67,9 @@ class FramePipeline {
   Admission add_scan(const Scan& scan, const PoseBuffer& poses);
   // A frame is due once 1/f has passed since the previous one (or the first admitted scan).
   bool frame_due() const;
+  // Between frames: takes the tunable part of `options` (perception/tunables.hpp) and keeps
+  // everything that sized a buffer. Allocation-free; the window and proposal memory are kept.
+  void retune(const PerceptionOptions& options);
 
   template <class Runner>
   const FrameResult& process_frame(Runner&& run);

@@ -27,6 +27,8 @@ namespace sightline::perception {
 class GroundRemover {
  public:
   GroundRemover(const ProjectionOptions& projection, const GroundOptions& options);
+  // New thresholds; savitzky_golay_window must be the constructor's (its kernel is precomputed).
+  void retune(const GroundOptions& options) { options_ = options; }
 
   // Writes label::kGround or label::kNone into every valid pixel of `labels`, label::kEmpty into
   // the others. `up` is the unit up direction (against gravity) in the LiDAR frame.

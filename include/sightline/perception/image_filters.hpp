@@ -17,6 +17,7 @@ namespace sightline::perception {
 class RowFiller {
  public:
   RowFiller(const ProjectionOptions& projection, const FillOptions& options);
+  void retune(const FillOptions& options) { options_ = options; }
   std::uint32_t fill(RangeImage& image);  // returns the number of filled pixels
 
  private:
@@ -54,6 +55,7 @@ class MaskedGaussianSmoother {
 class NormalEstimator {
  public:
   NormalEstimator(const ProjectionOptions& projection, const NormalOptions& options);
+  void retune(const NormalOptions& options) { options_ = options; }
   void estimate(const RangeImage& image, std::vector<Eigen::Vector3f>& normals) const;
 
  private:

@@ -26,6 +26,9 @@ struct LabelCounters {
 class ImageLabeler {
  public:
   ImageLabeler(const ProjectionOptions& projection, const LabelOptions& options);
+  // New beta_min, I_min, I_n, mode, min_cluster_points; projection and max_clusters must be the
+  // constructor's.
+  void retune(const ProjectionOptions& projection, const LabelOptions& options);
 
   // `labels` comes from ground removal (kNone for pixels to label). Assigns cluster ids.
   LabelCounters label(const RangeImage& image, std::vector<std::int32_t>& labels);

@@ -19,6 +19,7 @@ class ClusterMerger {
  public:
   ClusterMerger(const ProjectionOptions& projection, const LabelOptions& label,
                 const MergeOptions& options);
+  void retune(const MergeOptions& options) { options_ = options; }
   std::uint32_t merge(const std::vector<Cluster>& clusters, std::uint32_t count,
                       const Eigen::Isometry3f& world_from_lidar, std::vector<Cluster>& groups);
 
@@ -41,6 +42,10 @@ class ClusterMerger {
 class ProposalMemory {
  public:
   explicit ProposalMemory(const ProposalOptions& options);
+  // New unique_radius_m; max_remembered must be the constructor's.
+  void retune(const ProposalOptions& options) {
+    radius2_ = static_cast<float>(options.unique_radius_m * options.unique_radius_m);
+  }
   bool admit(const Eigen::Vector3f& center_world);  // true (and remembered) if unique
   std::uint32_t remembered() const { return size_; }
   std::uint64_t forgotten() const { return forgotten_; }  // unique ones beyond capacity

@@ -14,6 +14,7 @@ sightline_library(sightline_perception
     cluster_analyzer.cpp
     proposals.cpp
     frame_pipeline.cpp
+    tunables.cpp
     synthetic_tunnel.cpp
   PUBLIC_DEPS Eigen3::Eigen sightline::sightline_velodyne)
 # The per-point and per-pixel loops vectorise only if GCC may evaluate sqrt, division and

@@ -18,6 +18,11 @@ ImageLabeler::ImageLabeler(const ProjectionOptions& projection, const LabelOptio
     : options_(options),
       component_(static_cast<std::size_t>(projection.rows) * projection.cols),
       seed_cols_(options.max_clusters) {
+  retune(projection, options);
+}
+
+void ImageLabeler::retune(const ProjectionOptions& projection, const LabelOptions& options) {
+  options_ = options;
   const double beta = options.beta_min_deg * kPi / 180.0;
   const double row_alpha =
       (projection.elevation_max_deg - projection.elevation_min_deg) * kPi / 180.0 / projection.rows;
