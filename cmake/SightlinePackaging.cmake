@@ -12,6 +12,9 @@ set(SIGHTLINE_TMPFILESDIR "/usr/lib/tmpfiles.d" CACHE PATH "systemd-tmpfiles sni
 
 if(TARGET sightlined)
   install(FILES ${PROJECT_SOURCE_DIR}/config/sightline.yaml DESTINATION ${SIGHTLINE_SYSCONFDIR})
+  # head.profile (heads/sony_evi_d70.yaml) is relative to the config file: the profiles go beside it.
+  install(DIRECTORY ${PROJECT_SOURCE_DIR}/config/heads DESTINATION ${SIGHTLINE_SYSCONFDIR}
+          FILES_MATCHING PATTERN "*.yaml")
   install(FILES ${PROJECT_SOURCE_DIR}/systemd/sightline.service DESTINATION ${SIGHTLINE_UNITDIR})
   install(FILES ${PROJECT_SOURCE_DIR}/systemd/sightline.sysusers
           DESTINATION ${SIGHTLINE_SYSUSERSDIR} RENAME sightline.conf)

@@ -18,6 +18,7 @@ sightline_library(sightline_daemon_runtime
     signal_waiter.cpp
     cycle_stats.cpp
     rotating_file.cpp
+    base_station_link.cpp
     odometry_receiver.cpp
   PUBLIC_DEPS Boost::headers fmt::fmt Threads::Threads sightline::sightline_perception
   PRIVATE_DEPS PkgConfig::LIBSYSTEMD)

@@ -153,6 +153,7 @@ int run_daemon(const DaemonOptions& options) {
     po.out_folder = d.outputs.folder;
     po.max_file_bytes = d.outputs.max_file_bytes;
     po.keep_files = d.outputs.keep_files;
+    po.udp_target = d.outputs.udp_target;
     ptz = std::make_unique<PtzStage>(po, rt->proposals, rt->settled, rt->latest_pose, rt->ptz);
   }
   spdlog::info("perception: {:.1f} MiB preallocated for the frame pipeline",

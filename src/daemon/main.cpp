@@ -22,7 +22,9 @@ THREADS
 
 SIGNALS
   SIGTERM, SIGINT  finish the frame, flush outputs, exit 0
-  SIGHUP           re-read the configuration and apply the tunables that allow it
+  SIGHUP           re-read the configuration: perception thresholds and rates and
+                   metrics.interval_s apply from the next frame; keys that size buffers are
+                   logged as needing a restart; a bad file is rejected (key and line logged)
 
 SYSTEMD
   Type=notify: READY=1 once the first packet arrives (or threads.ready_timeout_s), STATUS= with
@@ -30,7 +32,10 @@ SYSTEMD
 
 FILES
   /etc/sightline/sightline.yaml   default configuration (every key commented)
-  OUT/scans.jsonl, OUT/frames.jsonl, OUT/proposals.jsonl   outputs, rotated by size
+  /etc/sightline/heads/*.yaml     PTZ head profiles (head.profile, relative to the config)
+  OUT/scans.jsonl, OUT/frames.jsonl, OUT/proposals.jsonl, OUT/head_moves.jsonl
+                                  outputs, rotated by size; proposals and head moves also as
+                                  UDP datagrams to outputs.udp_target
 
 ENVIRONMENT
   NOTIFY_SOCKET, WATCHDOG_USEC, WATCHDOG_PID   set by systemd

@@ -2,16 +2,12 @@
 
 #include <fmt/format.h>
 
-#include <boost/asio/io_context.hpp>
-#include <boost/asio/ip/udp.hpp>
 #include <chrono>
 #include <thread>
 
-#include "sightline/daemon/statsd.hpp"
+#include "sightline/daemon/base_station_link.hpp"
 
 namespace sightline::daemon {
-
-namespace asio = boost::asio;
 
 std::string scan_json(const ScanRecord& r) {
   return fmt::format(
@@ -39,30 +35,11 @@ std::string proposal_json(const ProposalRecord& r) {
       r.mean_intensity, r.normal_std, r.range_m);
 }
 
-struct OutputWriter::Udp {
-  asio::io_context io;
-  asio::ip::udp::socket socket{io};
-  asio::ip::udp::endpoint destination;
-};
-
 OutputWriter::OutputWriter(const OutputOptions& o)
     : scans_(o.folder, "scans.jsonl", o.max_file_bytes, o.keep_files),
       frames_(o.folder, "frames.jsonl", o.max_file_bytes, o.keep_files),
       proposals_(o.folder, "proposals.jsonl", o.max_file_bytes, o.keep_files) {
-  if (!o.udp_target.empty()) {
-    const HostPort hp = parse_host_port(o.udp_target);
-    udp_ = std::make_unique<Udp>();
-    boost::system::error_code ec;
-    asio::ip::udp::resolver resolver(udp_->io);
-    auto results = resolver.resolve(hp.host, std::to_string(hp.port), ec);
-    if (ec || results.empty()) {
-      throw std::runtime_error(fmt::format("outputs.udp_target '{}' does not resolve: {}",
-                                           o.udp_target, ec ? ec.message() : "no address"));
-    }
-    udp_->destination = *results.begin();
-    udp_->socket.open(udp_->destination.protocol(), ec);
-    if (ec) throw std::runtime_error("cannot open the base-station UDP socket: " + ec.message());
-  }
+  if (!o.udp_target.empty()) udp_ = std::make_unique<BaseStationLink>(o.udp_target);
 }
 
 OutputWriter::~OutputWriter() = default;
@@ -83,9 +60,7 @@ void OutputWriter::write(const OutputRecord& r) {
       ok = proposals_.write_line(line);
       counters_.proposals.fetch_add(1, std::memory_order_relaxed);
       if (udp_) {
-        boost::system::error_code ec;
-        udp_->socket.send_to(asio::buffer(line), udp_->destination, 0, ec);
-        (ec ? counters_.datagram_errors : counters_.datagrams_sent)
+        (udp_->send(line) ? counters_.datagrams_sent : counters_.datagram_errors)
             .fetch_add(1, std::memory_order_relaxed);
       }
       break;

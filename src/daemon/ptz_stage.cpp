@@ -7,6 +7,7 @@
 #include <chrono>
 #include <thread>
 
+#include "sightline/daemon/base_station_link.hpp"
 #include "sightline/daemon/rotating_file.hpp"
 #include "sightline/drivers/head_driver.hpp"
 #include "sightline/drivers/serial_port.hpp"
@@ -99,6 +100,9 @@ PtzStage::PtzStage(const PtzStageOptions& options, DropOldestQueue<ProposalRecor
   driver_ = std::make_unique<drivers::HeadDriver>(options.head.model, *link_, timing);
   moves_file_ = std::make_unique<RotatingFile>(options.out_folder, "head_moves.jsonl",
                                                options.max_file_bytes, options.keep_files);
+  if (!options.udp_target.empty()) {
+    base_station_ = std::make_unique<BaseStationLink>(options.udp_target);
+  }
   shared_.state.store(PtzState::kUnavailable);
 }
 
@@ -171,6 +175,9 @@ void PtzStage::write_move(const planner::Waypoint& w, const drivers::MoveResult&
     shared_.move_log_errors.fetch_add(1, std::memory_order_relaxed);
   }
   moves_file_->flush();
+  if (base_station_ && base_station_->send(line)) {
+    shared_.move_datagrams.fetch_add(1, std::memory_order_relaxed);
+  }
 }
 
 void PtzStage::visit(const planner::Waypoint& w, const Eigen::Isometry3d& T_world_lidar) {
@@ -211,6 +218,16 @@ void PtzStage::visit(const planner::Waypoint& w, const Eigen::Isometry3d& T_worl
   }
 }
 
+void PtzStage::probe_idle_head() {
+  // Without a waypoint nothing would notice an unplugged head until the next move: ask for its
+  // position now and then, so status and metrics say "unavailable" while it is gone.
+  ptz::PtzPose pose;
+  if (driver_->query_pose(pose)) return;
+  ready_ = false;
+  spdlog::warn("PTZ head: no answer while idle ({}); reconnecting",
+               link_->status().last_error.empty() ? "timeout" : link_->status().last_error);
+}
+
 void PtzStage::publish() {
   shared_.pending.store(planner_.queue().size(), std::memory_order_relaxed);
   shared_.voxels.store(planner_.map().size(), std::memory_order_relaxed);
@@ -228,6 +245,7 @@ void PtzStage::run(const RunState& run_state) {
   const double backoff_max_s = options_.head.link.reconnect_max_ms / 1000.0;
   double backoff_s = backoff_min_s;
   double next_connect_s = 0.0;
+  double last_contact_s = steady_s();
   while (!run_state.stopping()) {
     drain_proposals();
     if (!ready_) {
@@ -251,6 +269,10 @@ void PtzStage::run(const RunState& run_state) {
     planner::Waypoint w;
     if (planner_.next(clock_s_, T_now, w)) {
       visit(w, T_now);
+      last_contact_s = steady_s();
+    } else if (steady_s() - last_contact_s >= kIdleProbeS) {
+      probe_idle_head();
+      last_contact_s = steady_s();
     } else {
       std::this_thread::sleep_for(milliseconds(10));
     }

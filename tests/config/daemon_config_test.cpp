@@ -1,6 +1,10 @@
 // The daemon's queue keys and the planner: section (defaults, shipped file, key+line errors).
 #include <gtest/gtest.h>
+#include <yaml-cpp/yaml.h>
 
+#include <set>
+
+#include "sightline/config/perception_fields.hpp"
 #include "sightline/config/sightline_config.hpp"
 
 namespace sightline::config {
@@ -91,6 +95,40 @@ TEST(PlannerConfig, ErrorsNameKeyAndLine) {
   EXPECT_NE(e.find("nearest_first, oldest_first"), std::string::npos) << e;
   e = error_of("planner:\n  map:\n    voxel_size: 0.2\n");
   EXPECT_NE(e.find("test.yaml:3: planner.map.voxel_size: unknown key"), std::string::npos) << e;
+}
+
+// A SIGHUP names every changed perception key: the table must know every key of the section.
+void collect_keys(const YAML::Node& node, const std::string& path, std::set<std::string>& out) {
+  for (const auto& kv : node) {
+    const std::string key = path + "." + kv.first.as<std::string>();
+    if (kv.second.IsMap()) {
+      collect_keys(kv.second, key, out);
+    } else {
+      out.insert(key);
+    }
+  }
+}
+
+TEST(PerceptionFields, NameEveryKeyOfTheShippedPerceptionSection) {
+  std::set<std::string> keys;
+  collect_keys(
+      YAML::LoadFile(std::string(SIGHTLINE_SOURCE_DIR) + "/config/sightline.yaml")["perception"],
+      "perception", keys);
+  ASSERT_GT(keys.size(), 40U);
+  std::set<std::string> known;
+  for (const PerceptionField& f : perception_fields()) known.insert(f.key);
+  for (const std::string& k : keys) EXPECT_TRUE(known.count(k)) << k;
+}
+
+TEST(PerceptionFields, ChangesSayWhatWasAppliedAndWhatNeedsARestart) {
+  perception::PerceptionOptions running, fresh;
+  fresh.label.beta_min_deg = 20.0;
+  fresh.projection.rows = 90;
+  perception::PerceptionOptions merged = fresh;
+  merged.projection.rows = running.projection.rows;  // as with_tunables keeps it
+  const auto changes = perception_changes(running, fresh, merged);
+  EXPECT_EQ(describe_changes(changes, true), "perception.labeling.beta_min_deg 14 -> 20");
+  EXPECT_EQ(describe_changes(changes, false), "perception.projection.rows 180 -> 90");
 }
 
 }  // namespace

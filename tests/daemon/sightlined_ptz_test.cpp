@@ -4,7 +4,9 @@
 // daemon still writes every proposal and reports the head unavailable in STATUS and metrics.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <fstream>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
@@ -59,14 +61,18 @@ class SightlinedPtz : public ::testing::Test {
     fs::create_directories(dir_);
   }
 
-  void write_config(const std::string& device) const {
+  void write_config(const std::string& device, const std::string& udp_target = "",
+                    const std::string& profile = head_profile()) const {
     std::ofstream cfg(dir_ / "sightline.yaml");
     cfg << "threads:\n  lock_memory: false\n"
            "  receiver: {priority: 0}\n  odometry: {priority: 0}\n  realtime: {priority: 0}\n"
            "  ptz: {priority: 0}\n"
+           "outputs:\n  udp_target: \""
+        << udp_target
+        << "\"\n"
            "metrics:\n  interval_s: 0.2\n"
            "head:\n  profile: "
-        << head_profile() << "\n  device: " << device << "\n";
+        << profile << "\n  device: " << device << "\n";
   }
 
   // Replays the capture at 2x and waits for --exit-when-done; returns the exit status.
@@ -143,6 +149,142 @@ TEST_F(SightlinedPtz, PicksUpTheHeadWhenItAppearsAndLogsConfirmedMoves) {
   const std::string log = read_text(dir_ / "sightlined.log");
   EXPECT_NE(log.find("PTZ head:"), std::string::npos);
   EXPECT_NE(log.find("connected"), std::string::npos) << log;
+}
+
+// outputs.udp_target gets the head moves as well as the proposals: one datagram per line, the
+// same text as head_moves.jsonl / proposals.jsonl.
+TEST_F(SightlinedPtz, HeadMovesGoToTheBaseStationAsDatagrams) {
+  const config::HeadConfig head = config::load_head_config(head_profile());
+  const std::string link = (dir_ / "ttyPTZ").string();
+  tools::PtySimulator sim(head.model, link, 0.002);
+  std::string error;
+  ASSERT_TRUE(sim.start(error)) << error;
+  auto base_station = DatagramListener::udp_loopback();
+  ASSERT_TRUE(base_station.ok());
+  write_config(link, "127.0.0.1:" + std::to_string(base_station.port()));
+  std::vector<std::string> datagrams;
+  std::atomic<bool> done{false};
+  std::thread listener([&] {
+    while (!done.load()) {
+      if (auto d = base_station.receive(100)) datagrams.push_back(*d);
+    }
+    while (auto d = base_station.receive(200)) datagrams.push_back(*d);
+  });
+  const auto status = run_daemon();
+  done.store(true);
+  listener.join();
+  sim.stop();
+  ASSERT_TRUE(status.has_value()) << read_text(dir_ / "sightlined.log");
+  EXPECT_EQ(*status, 0) << read_text(dir_ / "sightlined.log");
+
+  const auto moves = read_lines(dir_ / "out" / "head_moves.jsonl");
+  const auto proposals = read_lines(dir_ / "out" / "proposals.jsonl");
+  ASSERT_FALSE(moves.empty()) << read_text(dir_ / "sightlined.log");
+  std::vector<std::string> move_datagrams, proposal_datagrams;
+  for (const std::string& d : datagrams) {
+    const auto j = nlohmann::json::parse(d);
+    (j.contains("waypoint") ? move_datagrams : proposal_datagrams).push_back(d);
+  }
+  EXPECT_EQ(move_datagrams, moves);  // byte for byte, in order
+  EXPECT_EQ(proposal_datagrams, proposals);
+}
+
+// The head is unplugged mid-run and plugged in again: the daemon reports it unavailable (metrics
+// and STATUS), keeps writing proposals, and reconnects on its own.
+TEST_F(SightlinedPtz, HeadUnpluggedMidRunIsReportedAndReconnected) {
+  // The shipped profile with a short reconnect backoff, so the test need not wait 5 s.
+  std::string profile = read_text(head_profile());
+  const auto at = profile.find("reconnect_max_ms: 5000");
+  ASSERT_NE(at, std::string::npos);
+  profile.replace(at, std::string("reconnect_max_ms: 5000").size(), "reconnect_max_ms: 400");
+  const fs::path fast_profile = dir_ / "head.yaml";
+  std::ofstream(fast_profile) << profile;
+  const config::HeadConfig head = config::load_head_config(fast_profile.string());
+  const std::string link = (dir_ / "ttyPTZ").string();
+  tools::PtySimulator sim(head.model, link, 0.002);
+  std::string error;
+  ASSERT_TRUE(sim.start(error)) << error;
+  write_config(link, "", fast_profile.string());
+
+  auto metrics = DatagramListener::udp_loopback();
+  auto notify = DatagramListener::unix_socket(dir_ / "notify.sock");
+  ASSERT_TRUE(metrics.ok() && notify.ok());
+  std::mutex mutex;
+  std::vector<std::string> ptz_metrics, statuses;
+  std::atomic<bool> done{false};
+  std::thread listener([&] {
+    while (!done.load()) {
+      if (auto d = metrics.receive(20)) {
+        const auto at = d->find("sightline.ptz.available:");
+        std::lock_guard lock(mutex);
+        if (at != std::string::npos) ptz_metrics.push_back(d->substr(at, d->find('\n', at) - at));
+      }
+      if (auto n = notify.receive(20)) {
+        const auto at = n->find("STATUS=");
+        std::lock_guard lock(mutex);
+        if (at != std::string::npos) statuses.push_back(n->substr(at));
+      }
+    }
+  });
+  const auto last_metric = [&] {
+    std::lock_guard lock(mutex);
+    return ptz_metrics.empty() ? std::string() : ptz_metrics.back();
+  };
+  const auto wait_for_metric = [&](const std::string& want, int timeout_ms) {
+    for (int waited = 0; waited < timeout_ms; waited += 50) {
+      if (last_metric() == want) return true;
+      std::this_thread::sleep_for(milliseconds(50));
+    }
+    return false;
+  };
+  const auto proposals_now = [&] { return read_lines(dir_ / "out" / "proposals.jsonl").size(); };
+  const auto frames_now = [&] { return read_lines(dir_ / "out" / "frames.jsonl").size(); };
+  const std::string log = (dir_ / "sightlined.log").string();
+  // Live pace (x1) without --exit-when-done: the daemon runs until SIGTERM.
+  DaemonProcess daemon({bin("sightlined"), "--config", (dir_ / "sightline.yaml").string(),
+                        "--replay", (sim_dir_ / "sim" / "scan.pcap").string(), "--odom",
+                        (sim_dir_ / "sim" / "odom.tum").string(), "--out", (dir_ / "out").string(),
+                        "--metrics", "127.0.0.1:" + std::to_string(metrics.port())},
+                       {"NOTIFY_SOCKET=" + (dir_ / "notify.sock").string()}, log);
+  ASSERT_TRUE(daemon.started());
+  const bool up_first = wait_for_metric("sightline.ptz.available:1|g|#state:idle", 20000) ||
+                        last_metric() == "sightline.ptz.available:1|g|#state:moving";
+  sim.vanish();  // the USB adapter is pulled
+  const std::size_t frames_at_unplug = frames_now();
+  const bool went_down = wait_for_metric("sightline.ptz.available:0|g|#state:unavailable", 10000);
+  std::this_thread::sleep_for(milliseconds(1500));  // stays away a while
+  const std::size_t frames_while_away = frames_now();
+  const bool reappeared = sim.reappear(error);
+  const bool up_again = wait_for_metric("sightline.ptz.available:1|g|#state:idle", 15000) ||
+                        last_metric() == "sightline.ptz.available:1|g|#state:moving";
+  std::this_thread::sleep_for(milliseconds(2500));  // a STATUS= (every 2 s) after reconnecting
+  daemon.signal(SIGTERM);
+  const auto status = daemon.wait(milliseconds(60000));
+  done.store(true);
+  listener.join();
+  sim.stop();
+
+  const std::string text = read_text(log);
+  ASSERT_TRUE(up_first) << text;
+  EXPECT_TRUE(went_down) << last_metric() << "\n" << text;
+  ASSERT_TRUE(reappeared) << error;
+  EXPECT_TRUE(up_again) << last_metric() << "\n" << text;
+  ASSERT_TRUE(status.has_value()) << text;
+  EXPECT_EQ(*status, 0) << text;
+  EXPECT_NE(text.find("reconnected"), std::string::npos) << text;
+  // Perception ran on while the head was away (frames at 2 Hz), and proposals were written.
+  EXPECT_GE(frames_while_away, frames_at_unplug + 2) << text;
+  EXPECT_GT(proposals_now(), 0U);
+  bool status_unavailable = false, status_back = false;
+  for (const std::string& s : statuses) {
+    if (s.find("PTZ unavailable") != std::string::npos) status_unavailable = true;
+    if (status_unavailable && s.find("PTZ idle") != std::string::npos &&
+        s.find("1 reconnects") != std::string::npos) {
+      status_back = true;
+    }
+  }
+  EXPECT_TRUE(status_unavailable) << testing::PrintToString(statuses);
+  EXPECT_TRUE(status_back) << testing::PrintToString(statuses);
 }
 
 TEST_F(SightlinedPtz, WithoutTheHeadWritesProposalsAndReportsItUnavailable) {

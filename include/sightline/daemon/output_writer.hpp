@@ -15,6 +15,8 @@
 
 namespace sightline::daemon {
 
+class BaseStationLink;
+
 struct OutputOptions {
   std::string folder;
   std::uint64_t max_file_bytes = 16ULL << 20;
@@ -51,13 +53,12 @@ class OutputWriter {
   const OutputCounters& counters() const { return counters_; }
 
  private:
-  struct Udp;
   void write(const OutputRecord& r);
 
   RotatingFile scans_;
   RotatingFile frames_;
   RotatingFile proposals_;
-  std::unique_ptr<Udp> udp_;
+  std::unique_ptr<BaseStationLink> udp_;
   OutputCounters counters_;
 };
 

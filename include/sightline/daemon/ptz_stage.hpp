@@ -28,6 +28,7 @@ struct MoveResult;
 
 namespace sightline::daemon {
 
+class BaseStationLink;
 class RotatingFile;
 
 enum class PtzState : std::uint8_t {
@@ -63,6 +64,7 @@ struct PtzShared {
   std::atomic<std::uint64_t> voxels{0};   // observed-voxel map size
   std::atomic<std::uint64_t> settled{0};  // events offered to the detector seam
   std::atomic<std::uint64_t> move_log_errors{0};
+  std::atomic<std::uint64_t> move_datagrams{0};  // head moves sent to outputs.udp_target
 };
 
 // A FrameStage decorator on the real-time thread: forwards everything to the perception stage
@@ -109,6 +111,7 @@ struct PtzStageOptions {
   std::filesystem::path out_folder;
   std::uint64_t max_file_bytes = 16ULL << 20;
   int keep_files = 5;
+  std::string udp_target;  // outputs.udp_target: head moves go to the base station too
 };
 
 class PtzStage {
@@ -131,6 +134,8 @@ class PtzStage {
   void write_move(const planner::Waypoint& w, const drivers::MoveResult& r);
   Eigen::Isometry3d pose_now() const;
   void publish();
+  void probe_idle_head();
+  static constexpr double kIdleProbeS = 1.0;  // position inquiry when no move for this long
 
   PtzStageOptions options_;
   DropOldestQueue<ProposalRecord>& proposals_;
@@ -141,6 +146,7 @@ class PtzStage {
   std::unique_ptr<drivers::ByteLink> link_;
   std::unique_ptr<drivers::HeadDriver> driver_;
   std::unique_ptr<RotatingFile> moves_file_;
+  std::unique_ptr<BaseStationLink> base_station_;  // null without outputs.udp_target
   bool ready_ = false;
   bool was_ready_ = false;
   double clock_s_ = 0.0;  // latest proposal time: the planner's "now"
