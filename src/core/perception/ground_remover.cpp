@@ -96,6 +96,13 @@ namespace {
   }
 }
 
+// label::kNone where the image has a measurement, label::kEmpty elsewhere (vectorised).
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void initial_labels(const float* __restrict range,
+                                                              std::size_t n,
+                                                              std::int32_t* __restrict labels) {
+  for (std::size_t p = 0; p < n; ++p) labels[p] = range[p] > 0.0F ? label::kNone : label::kEmpty;
+}
+
 }  // namespace
 
 void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Vector3f& up) {
@@ -209,9 +216,7 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
                                     std::vector<std::int32_t>& labels) {
   const int rows = image.rows;
   const int cols = image.cols;
-  for (std::size_t p = 0; p < image.pixels(); ++p) {
-    labels[p] = image.valid(static_cast<int>(p)) ? label::kNone : label::kEmpty;
-  }
+  initial_labels(image.range.data(), image.pixels(), labels.data());
   if (!options_.enabled) return 0;
   compute_inclination(image, up);
   smooth_columns(rows, cols);

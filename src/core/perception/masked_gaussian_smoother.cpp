@@ -25,6 +25,34 @@ namespace {
   for (int i = 0; i < n; ++i) out[i] += w * (a[i] + b[i]);
 }
 
+// The mask (1 where measured) and intensity 0 where not (vectorised).
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void mask_empty(const float* __restrict range,
+                                                          std::size_t n, float* __restrict mask,
+                                                          float* __restrict intensity) {
+  for (std::size_t p = 0; p < n; ++p) {
+    const bool valid = range[p] > 0.0F;
+    mask[p] = valid ? 1.0F : 0.0F;
+    intensity[p] = valid ? intensity[p] : 0.0F;
+  }
+}
+
+// Where measured: range and intensity become the masked means (> 0: the pixel itself is valid)
+// and `scale` the factor new / old range; elsewhere everything stays and `scale` is 1 (x * 1 is
+// exact). `scale` may alias `sum_r` (each element is read before it is written).
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void normalise_row(
+    const float* sum_r, const float* __restrict sum_i, const float* __restrict sum_m, int n,
+    float* __restrict range, float* __restrict intensity, float* scale) {
+  for (int i = 0; i < n; ++i) {
+    const float old_range = range[i];
+    const bool valid = old_range > 0.0F;
+    const float weight = valid ? sum_m[i] : 1.0F;
+    const float smoothed = sum_r[i] / weight;
+    range[i] = valid ? smoothed : old_range;
+    intensity[i] = valid ? sum_i[i] / weight : intensity[i];
+    scale[i] = valid ? smoothed / old_range : 1.0F;
+  }
+}
+
 }  // namespace
 
 MaskedGaussianSmoother::MaskedGaussianSmoother(const ProjectionOptions& projection,
@@ -52,11 +80,7 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
   const int r = radius_;
   // Masked inputs: range is already 0 where empty; intensity and the mask are made so.
   float* mask = weight_sum_.data();  // reused: the mask first, then the horizontal pass output
-  for (std::size_t p = 0; p < image.pixels(); ++p) {
-    const bool valid = image.range[p] > 0.0F;
-    mask[p] = valid ? 1.0F : 0.0F;
-    if (!valid) image.intensity[p] = 0.0F;
-  }
+  mask_empty(image.range.data(), image.pixels(), mask, image.intensity.data());
   // Horizontal pass (columns wrap) into row scratch, then back into the sum buffers. Plain
   // weighted sums over contiguous memory: the compiler vectorises the interior.
   float* rs = range_sum_.data();
@@ -107,14 +131,14 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
       add_scaled(acc_m, mask + offset, w, cols);
     }
     const std::size_t base = static_cast<std::size_t>(row) * cols;
+    float* scale = acc_r;  // reused in place: the factor that moves xyz to the smoothed range
+    normalise_row(acc_r, acc_i, acc_m, cols, image.range.data() + base,
+                  image.intensity.data() + base, scale);
+    float* xyz = image.xyz[base].data();
     for (int col = 0; col < cols; ++col) {
-      const std::size_t p = base + col;
-      const float old_range = image.range[p];
-      if (old_range <= 0.0F) continue;
-      const float range = acc_r[col] / acc_m[col];  // > 0: the pixel itself is valid
-      image.range[p] = range;
-      image.intensity[p] = acc_i[col] / acc_m[col];
-      image.xyz[p] *= range / old_range;
+      xyz[3 * col] *= scale[col];
+      xyz[3 * col + 1] *= scale[col];
+      xyz[3 * col + 2] *= scale[col];
     }
   }
 }

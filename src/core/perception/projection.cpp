@@ -13,6 +13,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr std::uint64_t kNoPoint = ~std::uint64_t{0};
 constexpr std::int32_t kOutsideRange = std::numeric_limits<std::int32_t>::min();  // as a bin
+constexpr std::int32_t kOutsideElevation = kOutsideRange + 1;
 }  // namespace
 
 Projector::Projector(const ProjectionOptions& options)
@@ -54,7 +55,7 @@ struct Projector::Chunk {
   static constexpr int kSize = 256;
   float range[kSize];
   float sine[kSize];        // sin(elevation)
-  std::int32_t bin[kSize];  // sin(elevation) bin, or kOutsideRange
+  std::int32_t bin[kSize];  // sin(elevation) bin, or kOutsideRange / kOutsideElevation
   std::int32_t col[kSize];
 };
 
@@ -67,16 +68,20 @@ struct PolarConstants {
   float bins_per_sin;
   float cols_per_rad;
   int cols;
+  int last_bin;
+  float top;  // sin of the top row's upper edge
 };
 
 PolarConstants polar_constants(const ProjectionOptions& o, float sin_min, float bins_per_sin,
-                               float cols_per_rad) {
+                               float cols_per_rad, float top) {
   return {static_cast<float>(o.min_range_m * o.min_range_m),
           static_cast<float>(o.max_range_m * o.max_range_m),
           sin_min,
           bins_per_sin,
           cols_per_rad,
-          o.cols};
+          o.cols,
+          4 * o.rows,
+          top};
 }
 
 // Clamped before the float -> int conversion (NaN and huge values are undefined behaviour);
@@ -113,7 +118,13 @@ template <bool kTransform>
     c = c >= k.cols ? c - k.cols : c;
     range[j] = r;
     sine[j] = s;
-    bin[j] = in_range ? b : kOutsideRange;
+    // Outside the elevation span: below the first bin, above the last, or in the last bin above
+    // the top row's edge (selects only, so that the loop stays vectorised).
+    std::int32_t code = b > k.last_bin ? kOutsideElevation : b;
+    code = b < 0 ? kOutsideElevation : code;
+    const std::int32_t at_top = b == k.last_bin ? kOutsideElevation : code;
+    code = s >= k.top ? at_top : code;
+    bin[j] = in_range ? code : kOutsideRange;
     col[j] = c;
   }
 }
@@ -131,19 +142,13 @@ void Projector::scatter(const Chunk& chunk, int n, std::uint32_t first_index,
                         ProjectionCounters& counters) {
   const int rows = options_.rows;
   const int cols = options_.cols;
-  const int last_bin = static_cast<int>(row_of_bin_.size()) - 1;
-  const float top = row_top_sin_[rows - 1];
   for (int j = 0; j < n; ++j) {
     const int bin = chunk.bin[j];
-    if (bin == kOutsideRange) {
-      ++counters.outside_range;
+    if (bin < 0) {
+      ++(bin == kOutsideRange ? counters.outside_range : counters.outside_elevation);
       continue;
     }
     const float s = chunk.sine[j];
-    if (bin < 0 || bin > last_bin || (bin == last_bin && s >= top)) {
-      ++counters.outside_elevation;
-      continue;
-    }
     int row = row_of_bin_[bin];
     if (s >= row_top_sin_[row]) {
       if (++row >= rows) {
@@ -202,7 +207,7 @@ ProjectionCounters Projector::project(std::span<const CloudPoint> cloud, RangeIm
   begin(counters);
   const WorldToLidar unused(TimedPose{});
   const PolarConstants constants =
-      polar_constants(options_, sin_min_, bins_per_sin_, cols_per_rad_);
+      polar_constants(options_, sin_min_, bins_per_sin_, cols_per_rad_, row_top_sin_.back());
   Chunk chunk;
   for (std::size_t first = 0; first < cloud.size(); first += Chunk::kSize) {
     const int n = static_cast<int>(std::min<std::size_t>(Chunk::kSize, cloud.size() - first));
@@ -226,7 +231,7 @@ ProjectionCounters Projector::project(const AccumulationWindow& window, const Ti
   begin(counters);
   const WorldToLidar transform(frame_pose);
   const PolarConstants constants =
-      polar_constants(options_, sin_min_, bins_per_sin_, cols_per_rad_);
+      polar_constants(options_, sin_min_, bins_per_sin_, cols_per_rad_, row_top_sin_.back());
   Chunk chunk;
   for (std::uint32_t s = 0; s < window.scans(); ++s) {
     const std::span<const CloudPoint> points = window.slot_points(s);
