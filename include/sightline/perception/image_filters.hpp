@@ -23,6 +23,8 @@ class RowFiller {
  private:
   FillOptions options_;
   std::vector<int> last_valid_row_;  // per column
+  std::vector<float> last_range_;    // per column: range of that row
+  std::vector<int> anchor_;          // per column of the current row: lower end of a gap, or -1
 };
 
 // Gaussian smoothing of range and intensity where each output is the weighted mean of the valid

@@ -41,7 +41,7 @@ class Projector {
   void begin(ProjectionCounters& counters);
   void scatter(const Chunk& chunk, int n, std::uint32_t first_index, ProjectionCounters& counters);
   template <class Gather>
-  void gather(RangeImage& image, ProjectionCounters& counters, const Gather& point_of) const;
+  void gather(RangeImage& image, ProjectionCounters& counters, const Gather& point_of);
 
   ProjectionOptions options_;
   double row_step_rad_ = 0.0;
@@ -49,9 +49,10 @@ class Projector {
   float cols_per_rad_ = 0.0F;
   float sin_min_ = 0.0F;
   float bins_per_sin_ = 0.0F;
-  std::vector<int> row_of_bin_;      // lowest row a sin(elevation) bin can hold
-  std::vector<float> row_top_sin_;   // sin of each row's upper edge
-  std::vector<std::uint64_t> keys_;  // per pixel: (range bits << 32 | point index), min wins
+  std::vector<int> row_of_bin_;     // lowest row a sin(elevation) bin can hold
+  std::vector<float> row_top_sin_;  // sin of each row's upper edge
+  // Per pixel: (range bits << 32 | point index), min wins; all ~0 (no point) between calls.
+  std::vector<std::uint64_t> keys_;
 };
 
 }  // namespace sightline::perception

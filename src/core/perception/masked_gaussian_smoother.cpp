@@ -118,17 +118,21 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
   float* __restrict acc_i = row_i_.data();
   float* __restrict acc_m = row_m_.data();
   for (int row = 0; row < rows; ++row) {
-    std::fill(acc_r, acc_r + cols, 0.0F);
-    std::fill(acc_i, acc_i + cols, 0.0F);
-    std::fill(acc_m, acc_m + cols, 0.0F);
-    for (int k = -r; k <= r; ++k) {
-      const int q = row + k;
-      if (q < 0 || q >= rows) continue;
-      const float w = weights_[k < 0 ? -k : k];
+    // The first tap initialises the sums (0 + w x is w x: every input is >= +0), no clearing.
+    const int first = std::max(row - r, 0);
+    const int last = std::min(row + r, rows - 1);
+    for (int q = first; q <= last; ++q) {
+      const float w = weights_[q < row ? row - q : q - row];
       const std::size_t offset = static_cast<std::size_t>(q) * cols;
-      add_scaled(acc_r, rs + offset, w, cols);
-      add_scaled(acc_i, is + offset, w, cols);
-      add_scaled(acc_m, mask + offset, w, cols);
+      if (q == first) {
+        scaled(acc_r, rs + offset, w, cols);
+        scaled(acc_i, is + offset, w, cols);
+        scaled(acc_m, mask + offset, w, cols);
+      } else {
+        add_scaled(acc_r, rs + offset, w, cols);
+        add_scaled(acc_i, is + offset, w, cols);
+        add_scaled(acc_m, mask + offset, w, cols);
+      }
     }
     const std::size_t base = static_cast<std::size_t>(row) * cols;
     float* scale = acc_r;  // reused in place: the factor that moves xyz to the smoothed range

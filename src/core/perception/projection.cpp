@@ -17,7 +17,7 @@ constexpr std::int32_t kOutsideElevation = kOutsideRange + 1;
 }  // namespace
 
 Projector::Projector(const ProjectionOptions& options)
-    : options_(options), keys_(static_cast<std::size_t>(options.rows) * options.cols) {
+    : options_(options), keys_(static_cast<std::size_t>(options.rows) * options.cols, kNoPoint) {
   const double span = (options.elevation_max_deg - options.elevation_min_deg) * kDegToRad;
   row_step_rad_ = span / options.rows;
   col_step_rad_ = 2.0 * kPi / options.cols;
@@ -132,8 +132,7 @@ template <bool kTransform>
 }  // namespace
 
 void Projector::begin(ProjectionCounters& counters) {
-  counters = ProjectionCounters{};
-  std::fill(keys_.begin(), keys_.end(), kNoPoint);
+  counters = ProjectionCounters{};  // (keys_ is all kNoPoint: set at construction, reset by gather)
 }
 
 // One scattered access per point. The key (range bits, point index) orders by range (positive
@@ -186,13 +185,13 @@ namespace {
 // Sequential over the pixels, gathering the winning point: point_of(index, x, y, z) returns
 // its intensity and writes its LiDAR-frame position.
 template <class Gather>
-void Projector::gather(RangeImage& image, ProjectionCounters& counters,
-                       const Gather& point_of) const {
+void Projector::gather(RangeImage& image, ProjectionCounters& counters, const Gather& point_of) {
   unpack_keys(keys_.data(), keys_.size(), image.range.data(), image.index.data(),
               image.filled.data());
   for (std::size_t px = 0; px < keys_.size(); ++px) {
     const std::uint64_t key = keys_[px];
     if (key == kNoPoint) continue;
+    keys_[px] = kNoPoint;  // ready for the next projection (no separate clearing pass)
     ++counters.occupied_pixels;
     float x;
     float y;

@@ -1,12 +1,43 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sightline/perception/fast_math.hpp"
 #include "sightline/perception/image_filters.hpp"
 
 namespace sightline::perception {
 
+namespace {
+
+// One row, all columns (vectorised): whether this row's measured pixel closes a fillable gap in
+// its column (the column's last measured row at most max_gap rows below it and more than one,
+// no depth discontinuity between the two); `anchor` gets that lower row or -1. Then every
+// measured pixel becomes its column's last measured row and range.
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void find_gaps(const float* __restrict range, int cols,
+                                                         int row, int max_gap, float max_jump,
+                                                         int* __restrict last_row,
+                                                         float* __restrict last_range,
+                                                         int* __restrict anchor) {
+  for (int col = 0; col < cols; ++col) {
+    const float rb = range[col];
+    const float ra = last_range[col];
+    const int last = last_row[col];
+    const bool valid = rb > 0.0F;
+    const int gap = row - last - 1;
+    const bool jump = std::fabs(ra - rb) > max_jump * std::min(ra, rb);  // depth discontinuity
+    const bool fill = valid & (last >= 0) & (gap >= 1) & (gap <= max_gap) & !jump;
+    anchor[col] = fill ? last : -1;
+    last_row[col] = valid ? row : last;
+    last_range[col] = valid ? rb : ra;
+  }
+}
+
+}  // namespace
+
 RowFiller::RowFiller(const ProjectionOptions& projection, const FillOptions& options)
-    : options_(options), last_valid_row_(static_cast<std::size_t>(projection.cols), -1) {}
+    : options_(options),
+      last_valid_row_(static_cast<std::size_t>(projection.cols), -1),
+      last_range_(last_valid_row_.size(), 0.0F),
+      anchor_(last_valid_row_.size(), -1) {}
 
 std::uint32_t RowFiller::fill(RangeImage& image) {
   if (!options_.enabled) return 0;
@@ -16,17 +47,17 @@ std::uint32_t RowFiller::fill(RangeImage& image) {
   std::uint32_t filled = 0;
   // Row-major walk (cache friendly); each column remembers its last measured row.
   for (int row = 0; row < image.rows; ++row) {
+    find_gaps(image.range.data() + static_cast<std::size_t>(row) * cols, cols, row,
+              options_.max_gap_rows, max_jump, last_valid_row_.data(), last_range_.data(),
+              anchor_.data());
     for (int col = 0; col < cols; ++col) {
-      const int b = row * cols + col;
-      if (!image.valid(b)) continue;
-      const int last = last_valid_row_[col];
-      last_valid_row_[col] = row;
+      const int last = anchor_[col];
+      if (last < 0) continue;
       const int gap = row - last - 1;
-      if (last < 0 || gap < 1 || gap > options_.max_gap_rows) continue;
       const int a = last * cols + col;
+      const int b = row * cols + col;
       const float ra = image.range[a];
       const float rb = image.range[b];
-      if (std::fabs(ra - rb) > max_jump * std::min(ra, rb)) continue;  // depth discontinuity
       const float span = static_cast<float>(gap + 1);
       for (int k = 1; k <= gap; ++k) {
         const float u = static_cast<float>(k) / span;
