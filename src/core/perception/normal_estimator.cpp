@@ -42,35 +42,24 @@ struct RowView {
 [[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void full_neighbourhood_row(
     RowView centre, RowView up, RowView down, float max_jump, int cols, float* __restrict nx,
     float* __restrict ny, float* __restrict nz, std::uint8_t* __restrict rest) {
-  const float* __restrict cx_ = centre.x;
-  const float* __restrict cy_ = centre.y;
-  const float* __restrict cz_ = centre.z;
-  const float* __restrict rc = centre.range;
-  const float* __restrict ux = up.x;
-  const float* __restrict uy = up.y;
-  const float* __restrict uz = up.z;
-  const float* __restrict ru = up.range;
-  const float* __restrict dx = down.x;
-  const float* __restrict dy = down.y;
-  const float* __restrict dz = down.z;
-  const float* __restrict rd = down.range;
+  // (Only the outputs need restrict: the inputs are read-only, so they may alias each other.)
   for (int i = 1; i + 1 < cols; ++i) {
-    const float r = rc[i];
+    const float r = centre.range[i];
     const float limit = max_jump * r;
-    const bool ok = (rc[i + 1] > 0.0F) & (std::fabs(rc[i + 1] - r) <= limit) & (ru[i] > 0.0F) &
-                    (std::fabs(ru[i] - r) <= limit) & (rc[i - 1] > 0.0F) &
-                    (std::fabs(rc[i - 1] - r) <= limit) & (rd[i] > 0.0F) &
-                    (std::fabs(rd[i] - r) <= limit);
-    const float cx = cx_[i];
-    const float cy = cy_[i];
-    const float cz = cz_[i];
+    const bool ok = (centre.range[i + 1] > 0.0F) & (std::fabs(centre.range[i + 1] - r) <= limit) &
+                    (up.range[i] > 0.0F) & (std::fabs(up.range[i] - r) <= limit) &
+                    (centre.range[i - 1] > 0.0F) & (std::fabs(centre.range[i - 1] - r) <= limit) &
+                    (down.range[i] > 0.0F) & (std::fabs(down.range[i] - r) <= limit);
+    const float cx = centre.x[i];
+    const float cy = centre.y[i];
+    const float cz = centre.z[i];
     // d_right - d_left and d_up - d_down, each d = neighbour - centre.
-    const float ax = (cx_[i + 1] - cx) - (cx_[i - 1] - cx);
-    const float ay = (cy_[i + 1] - cy) - (cy_[i - 1] - cy);
-    const float az = (cz_[i + 1] - cz) - (cz_[i - 1] - cz);
-    const float bx = (ux[i] - cx) - (dx[i] - cx);
-    const float by = (uy[i] - cy) - (dy[i] - cy);
-    const float bz = (uz[i] - cz) - (dz[i] - cz);
+    const float ax = (centre.x[i + 1] - cx) - (centre.x[i - 1] - cx);
+    const float ay = (centre.y[i + 1] - cy) - (centre.y[i - 1] - cy);
+    const float az = (centre.z[i + 1] - cz) - (centre.z[i - 1] - cz);
+    const float bx = (up.x[i] - cx) - (down.x[i] - cx);
+    const float by = (up.y[i] - cy) - (down.y[i] - cy);
+    const float bz = (up.z[i] - cz) - (down.z[i] - cz);
     float sx = ay * bz - az * by;
     float sy = az * bx - ax * bz;
     float sz = ax * by - ay * bx;
