@@ -3,18 +3,12 @@
 #include <gtest/gtest.h>
 
 #include "sightline/config/sightline_config.hpp"
+#include "support/config_error.hpp"
 
 namespace sightline::config {
 namespace {
 
-std::string error_of(const std::string& yaml) {
-  try {
-    parse_config(Section::load_string(yaml, "test.yaml"));
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::error_of;
 
 TEST(ConfigReader, ShippedDefaultConfigLoads) {
   const SightlineConfig c =

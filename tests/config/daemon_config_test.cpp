@@ -6,18 +6,12 @@
 
 #include "sightline/config/perception_fields.hpp"
 #include "sightline/config/sightline_config.hpp"
+#include "support/config_error.hpp"
 
 namespace sightline::config {
 namespace {
 
-std::string error_of(const std::string& yaml) {
-  try {
-    parse_config(Section::load_string(yaml, "test.yaml"));
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::error_of;
 
 SightlineConfig parse(const std::string& yaml) {
   return parse_config(Section::load_string(yaml, "test.yaml"));

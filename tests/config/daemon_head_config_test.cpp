@@ -7,18 +7,12 @@
 #include <filesystem>
 
 #include "sightline/config/sightline_config.hpp"
+#include "support/config_error.hpp"
 
 namespace sightline::config {
 namespace {
 
-std::string error_of(const std::string& yaml) {
-  try {
-    parse_config(Section::load_string(yaml, "test.yaml"));
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::error_of;
 
 TEST(DaemonHeadConfig, ShippedConfigPointsAtAnExistingProfile) {
   const SightlineConfig c =

@@ -6,18 +6,12 @@
 #include <string>
 
 #include "sightline/config/sightline_config.hpp"
+#include "support/config_error.hpp"
 
 namespace sightline::config {
 namespace {
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_config(Section::load_string(text, "test.yaml"));
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using testing::error_of;
 
 TEST(PerceptionConfig, TheShippedFileHoldsTheDefaults) {
   const SightlineConfig c =
