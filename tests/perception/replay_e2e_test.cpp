@@ -22,13 +22,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-int run(const std::string& command) {
-  return sightline::test::run_quiet(command);
-}
-
-std::vector<json> read_lines(const fs::path& file) {
-  return sightline::test::read_jsonl(file);
-}
+using sightline::test::read_jsonl;
+using sightline::test::run_quiet;
 
 // Distance from a point to an object's oriented box (0 inside).
 double box_distance(const json& centre, const json& object) {
@@ -62,15 +57,15 @@ class ReplayEndToEnd : public ::testing::Test {
     dir_ = fs::temp_directory_path() /
            ("sightline_perception_replay_e2e_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
-    ASSERT_EQ(run(bin() + " simulate --scene mine --seed 2 --duration 12 --out " + sim()), 0);
+    ASSERT_EQ(run_quiet(bin() + " simulate --scene mine --seed 2 --duration 12 --out " + sim()), 0);
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
   static std::string bin() { return std::string(SIGHTLINE_BINARY_DIR) + "/bin/sightline"; }
   static std::string sim() { return (dir_ / "sim").string(); }
   static int replay(const std::string& out, const std::string& extra) {
-    return run(bin() + " replay --pcap " + sim() + "/scan.pcap --odom " + sim() +
-               "/odom.tum --config " + SIGHTLINE_SOURCE_DIR + "/config/sightline.yaml --out " +
-               out + " " + extra);
+    return run_quiet(bin() + " replay --pcap " + sim() + "/scan.pcap --odom " + sim() +
+                     "/odom.tum --config " + SIGHTLINE_SOURCE_DIR +
+                     "/config/sightline.yaml --out " + out + " " + extra);
   }
   static inline fs::path dir_;
 };
@@ -80,7 +75,7 @@ TEST_F(ReplayEndToEnd, FindsTheArtifactsWithFewFalseProposals) {
   ASSERT_EQ(replay(out.string(), "--images 4"), 0);
   std::ifstream truth_in(fs::path(sim()) / "truth.json");
   const json truth = json::parse(truth_in);
-  const std::vector<json> proposals = read_lines(out / "proposals.jsonl");
+  const std::vector<json> proposals = read_jsonl(out / "proposals.jsonl");
   ASSERT_GE(proposals.size(), 3U);
   std::set<std::string> found;
   int true_proposals = 0;
@@ -102,7 +97,7 @@ TEST_F(ReplayEndToEnd, FindsTheArtifactsWithFewFalseProposals) {
 
   std::ifstream summary_in(out / "summary.json");
   const json summary = json::parse(summary_in);
-  const std::vector<json> frames = read_lines(out / "clusters.jsonl");
+  const std::vector<json> frames = read_jsonl(out / "clusters.jsonl");
   EXPECT_GT(summary["frames"].get<int>(), 10);
   EXPECT_EQ(frames.size(), summary["frames"].get<std::size_t>());
   EXPECT_EQ(summary["proposals"].get<std::size_t>(), proposals.size());
@@ -120,7 +115,7 @@ TEST_F(ReplayEndToEnd, DepthModePassesMoreNonObjectClustersThanFullMode) {
     const fs::path out = dir_ / mode;
     EXPECT_EQ(replay(out.string(), "--segmentation " + mode), 0);
     int n = 0;
-    for (const json& frame : read_lines(out / "clusters.jsonl")) {
+    for (const json& frame : read_jsonl(out / "clusters.jsonl")) {
       for (const json& c : frame["clusters"]) {
         n += c["passed"].get<bool>() && match(c["center_world"], truth) == nullptr;
         if (!c["passed"].get<bool>()) {

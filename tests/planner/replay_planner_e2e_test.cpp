@@ -21,13 +21,8 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-int run(const std::string& command) {
-  return sightline::test::run_quiet(command);
-}
-
-std::vector<json> read_lines(const fs::path& file) {
-  return sightline::test::read_jsonl(file);
-}
+using sightline::test::read_jsonl;
+using sightline::test::run_quiet;
 
 class ReplayPlannerEndToEnd : public ::testing::Test {
  protected:
@@ -35,7 +30,7 @@ class ReplayPlannerEndToEnd : public ::testing::Test {
     dir_ =
         fs::temp_directory_path() / ("sightline_replay_planner_e2e_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
-    ASSERT_EQ(run(bin() + " simulate --scene mine --seed 2 --duration 12 --out " + sim()), 0);
+    ASSERT_EQ(run_quiet(bin() + " simulate --scene mine --seed 2 --duration 12 --out " + sim()), 0);
   }
   static void TearDownTestSuite() { fs::remove_all(dir_); }
   static std::string bin() { return std::string(SIGHTLINE_BINARY_DIR) + "/bin/sightline"; }
@@ -44,9 +39,9 @@ class ReplayPlannerEndToEnd : public ::testing::Test {
     return std::string(SIGHTLINE_SOURCE_DIR) + "/config/heads/sony_evi_d70.yaml";
   }
   static int replay(const fs::path& out, const std::string& extra) {
-    return run(bin() + " replay --pcap " + sim() + "/scan.pcap --odom " + sim() +
-               "/odom.tum --config " + SIGHTLINE_SOURCE_DIR + "/config/sightline.yaml --out " +
-               out.string() + " " + extra);
+    return run_quiet(bin() + " replay --pcap " + sim() + "/scan.pcap --odom " + sim() +
+                     "/odom.tum --config " + SIGHTLINE_SOURCE_DIR +
+                     "/config/sightline.yaml --out " + out.string() + " " + extra);
   }
   static inline fs::path dir_;
 };
@@ -55,8 +50,8 @@ TEST_F(ReplayPlannerEndToEnd, UniqueProposalsAreReachableAndNotAlreadyObserved) 
   const fs::path out = dir_ / "planned";
   ASSERT_EQ(replay(out, "--head " + head_file()), 0);
   const sightline::ptz::HeadModel head = sightline::config::load_head_config(head_file()).model;
-  const std::vector<json> unique = read_lines(out / "proposals.jsonl");
-  const std::vector<json> skipped = read_lines(out / "skipped_proposals.jsonl");
+  const std::vector<json> unique = read_jsonl(out / "proposals.jsonl");
+  const std::vector<json> skipped = read_jsonl(out / "skipped_proposals.jsonl");
   ASSERT_GE(unique.size(), 2U);
   for (const json& p : unique) {
     for (const char* key : {"pan_deg", "tilt_deg", "zoom", "unique", "center_world", "t"}) {
