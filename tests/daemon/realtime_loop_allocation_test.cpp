@@ -7,11 +7,33 @@
 
 #include "sightline/daemon/perception_stage.hpp"
 #include "sightline/daemon/realtime_loop.hpp"
+#include "sightline/velodyne/packet_layout.hpp"
 #include "support/allocation_counter.hpp"
 #include "support/real_capture.hpp"
 
 namespace sightline::daemon {
 namespace {
+
+constexpr std::uint32_t kCapturePackets = 84;
+// The capture's span on the sensor clock [us]: 84 packets at the 1327 us packet period. Each pass
+// over it is moved on by this plus 1 us, so that passes follow one another without overlap.
+constexpr std::uint32_t kSpanUs = kCapturePackets * 1327;
+constexpr double kSpanS = (kSpanUs + 1) * 1e-6;
+
+// Packet `index` of the capture as seen in pass `pass`: its sensor timestamp and host time moved
+// on by `pass` spans.
+template <class Packet>
+void load_pass(PacketSlot& slot, const Packet& packet, int pass, std::uint32_t index) {
+  const auto& payload = packet.payload;
+  std::memcpy(slot.bytes.data(), payload.data(), payload.size());
+  std::uint8_t* stamp = slot.bytes.data() + velodyne_layout::kTimestampOffset;
+  velodyne_layout::store_u32le(
+      stamp, velodyne_layout::load_u32le(stamp) + static_cast<std::uint32_t>(pass) * (kSpanUs + 1));
+  slot.size = static_cast<std::uint16_t>(payload.size());
+  slot.dst_port = 2368;
+  slot.index = static_cast<std::uint32_t>(pass) * kCapturePackets + index;
+  slot.time_s = packet.host_time_s + pass * kSpanS;
+}
 
 TEST(RealTimeLoopAllocations, SteadyStateCyclesAllocateNothing) {
   const auto packets =
@@ -26,20 +48,9 @@ TEST(RealTimeLoopAllocations, SteadyStateCyclesAllocateNothing) {
                                              nullptr, *shared);
   auto slot = std::make_unique<PacketSlot>();
   std::size_t scans = 0;
-  const std::uint32_t span_us = 84 * 1327;
   const auto feed = [&](int pass) {
     for (std::uint32_t i = 0; i < packets.size(); ++i) {
-      const auto& p = packets[i].payload;
-      std::memcpy(slot->bytes.data(), p.data(), p.size());
-      std::uint32_t ts = static_cast<std::uint32_t>(slot->bytes[1200] | slot->bytes[1201] << 8 |
-                                                    slot->bytes[1202] << 16) |
-                         static_cast<std::uint32_t>(slot->bytes[1203]) << 24;
-      ts += static_cast<std::uint32_t>(pass) * (span_us + 1);
-      for (int b = 0; b < 4; ++b) slot->bytes[1200 + b] = static_cast<std::uint8_t>(ts >> (8 * b));
-      slot->size = static_cast<std::uint16_t>(p.size());
-      slot->dst_port = 2368;
-      slot->index = static_cast<std::uint32_t>(pass) * 84 + i;
-      slot->time_s = packets[i].host_time_s + pass * span_us * 1e-6;
+      load_pass(*slot, packets[i], pass, i);
       packet_q->push(*slot);
       if (i % 8 == 7) {  // a cycle every 8 packets, as at a ~10 ms period
         loop->cycle();
@@ -77,8 +88,6 @@ TEST(RealTimeLoopAllocations, CyclesWithThePerceptionStageAllocateNothing) {
   auto loop = std::make_unique<RealTimeLoop>(LoopOptions{}, LoopQueues{*packet_q, *pose_q, *out_q},
                                              stage.get(), *shared);
   auto slot = std::make_unique<PacketSlot>();
-  const std::uint32_t span_us = 84 * 1327;
-  const double span_s = (span_us + 1) * 1e-6;
   // Scan times are the sensor's clock, not the capture's: poses start once the first scan
   // showed where that clock is.
   double t0 = 0.0;
@@ -90,7 +99,7 @@ TEST(RealTimeLoopAllocations, CyclesWithThePerceptionStageAllocateNothing) {
   std::size_t frames_after_reload = 0;
   const auto feed = [&](int pass) {
     // Poses (a slow walk along x) up to the end of this pass plus a margin.
-    while (have_t0 && next_pose_t < t0 + (pass + 1) * span_s + 0.2) {
+    while (have_t0 && next_pose_t < t0 + (pass + 1) * kSpanS + 0.2) {
       PoseSample p;
       p.t_s = next_pose_t;
       p.x_m = 0.5 * (next_pose_t - t0);
@@ -98,17 +107,7 @@ TEST(RealTimeLoopAllocations, CyclesWithThePerceptionStageAllocateNothing) {
       next_pose_t += 0.01;
     }
     for (std::uint32_t i = 0; i < packets.size(); ++i) {
-      const auto& p = packets[i].payload;
-      std::memcpy(slot->bytes.data(), p.data(), p.size());
-      std::uint32_t ts = static_cast<std::uint32_t>(slot->bytes[1200] | slot->bytes[1201] << 8 |
-                                                    slot->bytes[1202] << 16) |
-                         static_cast<std::uint32_t>(slot->bytes[1203]) << 24;
-      ts += static_cast<std::uint32_t>(pass) * (span_us + 1);
-      for (int b = 0; b < 4; ++b) slot->bytes[1200 + b] = static_cast<std::uint8_t>(ts >> (8 * b));
-      slot->size = static_cast<std::uint16_t>(p.size());
-      slot->dst_port = 2368;
-      slot->index = static_cast<std::uint32_t>(pass) * 84 + i;
-      slot->time_s = packets[i].host_time_s + pass * span_s;
+      load_pass(*slot, packets[i], pass, i);
       packet_q->push(*slot);
       if (i % 8 == 7) {
         loop->cycle();
