@@ -5,6 +5,7 @@
 
 #include <cstdio>
 
+#include "sightline/daemon/monotonic_clock.hpp"
 #include "sightline/daemon/perception_stage.hpp"
 #include "sightline/daemon/ptz_stage.hpp"
 
@@ -18,10 +19,6 @@ std::uint64_t resident_bytes() {
   std::fclose(f);
   if (n != 2) return 0;
   return static_cast<std::uint64_t>(resident) * static_cast<std::uint64_t>(sysconf(_SC_PAGESIZE));
-}
-
-static double steady_now_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 void HealthReport::counter(StatsdBatcher& b, const char* name, std::uint64_t total,
@@ -82,7 +79,7 @@ void HealthReport::add_metrics(StatsdBatcher& b) {
   }
 
   if (const auto pose = s_.latest_pose.load()) {
-    b.gauge("odometry.age_ms", (steady_now_s() - pose->received_s) * 1000.0);
+    b.gauge("odometry.age_ms", (monotonic_s() - pose->received_s) * 1000.0);
   }
   counter(b, "odometry.poses", poq.pushed, last_pose_);
   if (s_.odometry_udp != nullptr) {
@@ -136,7 +133,7 @@ std::string HealthReport::status_line() const {
   const QueueCounters pq = s_.packet_queue.counters();
   std::string odo = "no odometry";
   if (const auto pose = s_.latest_pose.load()) {
-    odo = fmt::format("odometry {:.1f} s old", steady_now_s() - pose->received_s);
+    odo = fmt::format("odometry {:.1f} s old", monotonic_s() - pose->received_s);
   }
   const bool receiving = s_.loop.first_packet.load(std::memory_order_relaxed);
   return fmt::format(

@@ -9,6 +9,7 @@
 #include <functional>
 #include <stdexcept>
 
+#include "sightline/daemon/monotonic_clock.hpp"
 #include "sightline/perception/tum_parser.hpp"
 
 namespace sightline::daemon {
@@ -81,10 +82,6 @@ void OdometryUdpReceiver::handle_datagram(std::string_view text, double received
   }
 }
 
-static double steady_seconds() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
-
 void OdometryUdpReceiver::run(const RunState& run_state) {
   Impl& s = *impl_;
   std::function<void()> arm;
@@ -95,7 +92,7 @@ void OdometryUdpReceiver::run(const RunState& run_state) {
           if (s.allowed && s.sender.address() != *s.allowed) {
             counters_.foreign_source.fetch_add(1, std::memory_order_relaxed);
           } else {
-            handle_datagram(std::string_view(s.buffer.data(), n), steady_seconds());
+            handle_datagram(std::string_view(s.buffer.data(), n), monotonic_s());
           }
           arm();
         });

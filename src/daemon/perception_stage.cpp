@@ -1,19 +1,13 @@
 #include "sightline/daemon/perception_stage.hpp"
 
-#include <time.h>
-
 #include <algorithm>
 #include <cstring>
+
+#include "sightline/daemon/monotonic_clock.hpp"
 
 namespace sightline::daemon {
 
 namespace {
-
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 std::array<double, 3> to_array(const Eigen::Vector3f& v) {
   return {v.x(), v.y(), v.z()};

@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "sightline/daemon/base_station_link.hpp"
+#include "sightline/daemon/monotonic_clock.hpp"
 #include "sightline/daemon/rotating_file.hpp"
 #include "sightline/drivers/head_driver.hpp"
 #include "sightline/drivers/serial_port.hpp"
@@ -18,10 +19,6 @@ namespace sightline::daemon {
 namespace {
 
 using std::chrono::milliseconds;
-
-double steady_s() {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
 
 Eigen::Vector3d vec(const std::array<double, 3>& a) {
   return {a[0], a[1], a[2]};
@@ -245,12 +242,12 @@ void PtzStage::run(const RunState& run_state) {
   const double backoff_max_s = options_.head.link.reconnect_max_ms / 1000.0;
   double backoff_s = backoff_min_s;
   double next_connect_s = 0.0;
-  double last_contact_s = steady_s();
+  double last_contact_s = monotonic_s();
   while (!run_state.stopping()) {
     drain_proposals();
     if (!ready_) {
       publish();
-      const double now = steady_s();
+      const double now = monotonic_s();
       if (now >= next_connect_s) {
         if (try_connect()) {
           backoff_s = backoff_min_s;
@@ -269,10 +266,10 @@ void PtzStage::run(const RunState& run_state) {
     planner::Waypoint w;
     if (planner_.next(clock_s_, T_now, w)) {
       visit(w, T_now);
-      last_contact_s = steady_s();
-    } else if (steady_s() - last_contact_s >= kIdleProbeS) {
+      last_contact_s = monotonic_s();
+    } else if (monotonic_s() - last_contact_s >= kIdleProbeS) {
       probe_idle_head();
-      last_contact_s = steady_s();
+      last_contact_s = monotonic_s();
     } else {
       std::this_thread::sleep_for(milliseconds(10));
     }

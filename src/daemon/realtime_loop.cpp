@@ -4,15 +4,11 @@
 
 #include <span>
 
+#include "sightline/daemon/monotonic_clock.hpp"
+
 namespace sightline::daemon {
 
 namespace {
-
-std::int64_t monotonic_ns() {
-  timespec ts{};
-  clock_gettime(CLOCK_MONOTONIC, &ts);
-  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
-}
 
 timespec to_timespec(std::int64_t ns) {
   timespec ts{};

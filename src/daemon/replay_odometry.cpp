@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "sightline/daemon/monotonic_clock.hpp"
 #include "sightline/daemon/odometry_receiver.hpp"
 #include "sightline/perception/tum_parser.hpp"
 
@@ -42,9 +43,7 @@ void ReplayOdometry::run(const ReplayClock& clock, LatestPose& latest,
   while (!run_state.stopping()) {
     if (clock.started()) {
       const double horizon = clock.now_record_s() + lookahead_s_;
-      const double now_s =
-          std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-              .count();
+      const double now_s = monotonic_s();
       while (next < poses_.size() && poses_[next].t_s <= horizon) {
         PoseSample p = poses_[next++];
         p.received_s = now_s;
