@@ -60,16 +60,20 @@ void run_bench_decode(const BenchDecodeArgs& args) {
       static_cast<std::uint32_t>(std::lround((last.timestamp_us - first.timestamp_us) + period_us));
 
   // The checksum only keeps every decoded field observable. A wrapping sum of the points' bytes
-  // as 64-bit words vectorises, so it costs little next to the decoding it guards (a float sum
-  // of x + y + z cost 2.9k instructions per packet, a seventh of the total).
+  // read as 64-bit words, in one flat loop that vectorises, costs about 4 instructions a point
+  // (a float sum of x + y + z cost 2.9k instructions per packet, a seventh of the total).
   std::uint64_t checksum = 0;
   std::uint64_t points = 0;
   const auto on_scan = [&](const Scan& scan) {
+    static_assert(sizeof(LidarPoint) % sizeof(std::uint64_t) == 0);
+    const auto* bytes = reinterpret_cast<const unsigned char*>(scan.points.data());
+    const std::size_t words = scan.points.size() * (sizeof(LidarPoint) / sizeof(std::uint64_t));
     std::uint64_t sum = 0;
-    for (const LidarPoint& p : scan.points) {
-      std::array<std::uint64_t, sizeof(LidarPoint) / 8> words;
-      std::memcpy(words.data(), &p, sizeof p);
-      for (const std::uint64_t w : words) sum += w;
+#pragma GCC unroll 4
+    for (std::size_t w = 0; w < words; ++w) {
+      std::uint64_t word;
+      std::memcpy(&word, bytes + w * sizeof word, sizeof word);
+      sum += word;
     }
     checksum += sum;
     points += scan.points.size();
