@@ -9,8 +9,10 @@ namespace {
 
 // One row of xyz (3 floats a pixel) as three arrays: the row kernel below then loads whole
 // vectors (x86-64's baseline SSE2 cannot vectorise the 3-float stride itself).
-[[gnu::noinline]] void deinterleave(const float* __restrict xyz, int n, float* __restrict x,
-                                    float* __restrict y, float* __restrict z) {
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void deinterleave(const float* __restrict xyz, int n,
+                                                            float* __restrict x,
+                                                            float* __restrict y,
+                                                            float* __restrict z) {
   for (int i = 0; i < n; ++i) {
     x[i] = xyz[3 * i];
     y[i] = xyz[3 * i + 1];
@@ -18,9 +20,10 @@ namespace {
   }
 }
 
-[[gnu::noinline]] void interleave(const float* __restrict x, const float* __restrict y,
-                                  const float* __restrict z, int first, int last,
-                                  float* __restrict xyz) {
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void interleave(const float* __restrict x,
+                                                          const float* __restrict y,
+                                                          const float* __restrict z, int first,
+                                                          int last, float* __restrict xyz) {
   for (int i = first; i < last; ++i) {
     xyz[3 * i] = x[i];
     xyz[3 * i + 1] = y[i];
