@@ -5,12 +5,14 @@
 
 #include <cmath>
 
-// The hot vectorised loops get an AVX2 clone on x86-64 as well as the SSE2 baseline; the loader
-// picks one by CPUID (GCC function multiversioning). FMA is not enabled, so both clones compute
-// the same bits. Elsewhere (aarch64: NEON is the baseline) and under sanitizers: nothing.
+// The hot vectorised loops get AVX-512 and AVX2 clones on x86-64 as well as the SSE2 baseline;
+// the loader picks one by CPUID (GCC function multiversioning). The perception library is
+// compiled with -ffp-contract=off, so no clone fuses a multiply and an add (AVX-512 has FMA):
+// every clone computes the same bits. Elsewhere (aarch64: NEON is the baseline) and under
+// sanitizers: nothing.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
     !defined(__SANITIZE_ADDRESS__)
-#define SIGHTLINE_VECTOR_CLONES [[gnu::target_clones("avx2", "default")]]
+#define SIGHTLINE_VECTOR_CLONES [[gnu::target_clones("arch=x86-64-v4", "avx2", "default")]]
 #else
 #define SIGHTLINE_VECTOR_CLONES
 #endif

@@ -20,8 +20,10 @@ sightline_library(sightline_perception
 # The per-point and per-pixel loops vectorise only if GCC may evaluate sqrt, division and
 # float->int conversion unconditionally: no errno from libm (nothing in the core reads errno) and
 # no trapping floating point (nothing enables FP exceptions). Results, NaN and infinity handling
-# are unchanged: this is not -ffast-math.
-target_compile_options(sightline_perception PRIVATE -fno-math-errno -fno-trapping-math)
+# are unchanged: this is not -ffast-math. No contraction into fused multiply-adds either: the
+# AVX-512 clones (fast_math.hpp) and aarch64 would otherwise round differently from SSE2.
+target_compile_options(sightline_perception PRIVATE -fno-math-errno -fno-trapping-math
+                                                    -ffp-contract=off)
 # The frame stages run over 216k pixels and ~290k points: unoptimised (Debug, ASan) they make the
 # test suite slow, so Debug builds still optimise lightly (debug info and sanitizers unchanged).
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
