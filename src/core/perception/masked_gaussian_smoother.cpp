@@ -53,6 +53,17 @@ namespace {
   }
 }
 
+// xyz (3 floats a pixel) moved along its ray by `scale` (a separate function: the 3-float stride
+// vectorises only in the AVX2 and AVX-512 clones).
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void scale_xyz(float* __restrict xyz,
+                                                         const float* __restrict scale, int n) {
+  for (int i = 0; i < n; ++i) {
+    xyz[3 * i] *= scale[i];
+    xyz[3 * i + 1] *= scale[i];
+    xyz[3 * i + 2] *= scale[i];
+  }
+}
+
 }  // namespace
 
 MaskedGaussianSmoother::MaskedGaussianSmoother(const ProjectionOptions& projection,
@@ -138,12 +149,7 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
     float* scale = acc_r;  // reused in place: the factor that moves xyz to the smoothed range
     normalise_row(acc_r, acc_i, acc_m, cols, image.range.data() + base,
                   image.intensity.data() + base, scale);
-    float* xyz = image.xyz[base].data();
-    for (int col = 0; col < cols; ++col) {
-      xyz[3 * col] *= scale[col];
-      xyz[3 * col + 1] *= scale[col];
-      xyz[3 * col + 2] *= scale[col];
-    }
+    scale_xyz(image.xyz[base].data(), scale, cols);
   }
 }
 
