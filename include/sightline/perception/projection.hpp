@@ -41,7 +41,8 @@ class Projector {
   void begin(ProjectionCounters& counters);
   void scatter(const Chunk& chunk, int n, std::uint32_t first_index, ProjectionCounters& counters);
   template <class Gather>
-  void gather(RangeImage& image, ProjectionCounters& counters, const Gather& point_of);
+  void gather(RangeImage& image, ProjectionCounters& counters, const CloudPoint* points,
+              const Gather& point_of);
 
   ProjectionOptions options_;
   double row_step_rad_ = 0.0;

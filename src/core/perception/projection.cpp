@@ -14,6 +14,10 @@ constexpr double kDegToRad = kPi / 180.0;
 constexpr std::uint64_t kNoPoint = ~std::uint64_t{0};
 constexpr std::int32_t kOutsideRange = std::numeric_limits<std::int32_t>::min();  // as a bin
 constexpr std::int32_t kOutsideElevation = kOutsideRange + 1;
+// The gather's winners lie scattered over the window's storage (a cache miss each, ~70 % of the
+// gather's time without this); their indices are known from the keys it reads in order, so the
+// point this many pixels ahead is prefetched (32 to 256 measured: 96 to 256 equally good).
+constexpr std::size_t kPrefetchPixels = 128;
 }  // namespace
 
 Projector::Projector(const ProjectionOptions& options)
@@ -183,12 +187,18 @@ namespace {
 }  // namespace
 
 // Sequential over the pixels, gathering the winning point: point_of(index, x, y, z) returns
-// its intensity and writes its LiDAR-frame position.
+// its intensity and writes its LiDAR-frame position; `points` is what the index counts in.
 template <class Gather>
-void Projector::gather(RangeImage& image, ProjectionCounters& counters, const Gather& point_of) {
+void Projector::gather(RangeImage& image, ProjectionCounters& counters, const CloudPoint* points,
+                       const Gather& point_of) {
   unpack_keys(keys_.data(), keys_.size(), image.range.data(), image.index.data(),
               image.filled.data());
-  for (std::size_t px = 0; px < keys_.size(); ++px) {
+  const std::size_t n = keys_.size();
+  for (std::size_t px = 0; px < n; ++px) {
+    if (px + kPrefetchPixels < n) {
+      const std::uint64_t ahead = keys_[px + kPrefetchPixels];
+      if (ahead != kNoPoint) __builtin_prefetch(points + static_cast<std::uint32_t>(ahead));
+    }
     const std::uint64_t key = keys_[px];
     if (key == kNoPoint) continue;
     keys_[px] = kNoPoint;  // ready for the next projection (no separate clearing pass)
@@ -214,7 +224,7 @@ ProjectionCounters Projector::project(std::span<const CloudPoint> cloud, RangeIm
                  chunk.col);
     scatter(chunk, n, static_cast<std::uint32_t>(first), counters);
   }
-  gather(image, counters, [&](std::uint32_t i, float& x, float& y, float& z) {
+  gather(image, counters, cloud.data(), [&](std::uint32_t i, float& x, float& y, float& z) {
     const CloudPoint& p = cloud[i];
     x = p.x;
     y = p.y;
@@ -242,7 +252,7 @@ ProjectionCounters Projector::project(const AccumulationWindow& window, const Ti
     }
   }
   const CloudPoint* storage = window.storage();
-  gather(image, counters, [&](std::uint32_t i, float& x, float& y, float& z) {
+  gather(image, counters, storage, [&](std::uint32_t i, float& x, float& y, float& z) {
     transform.apply(storage[i], x, y, z);
     return storage[i].intensity;
   });
