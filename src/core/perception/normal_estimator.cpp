@@ -1,5 +1,6 @@
 #include <Eigen/Geometry>
 #include <cmath>
+#include <cstring>
 
 #include "sightline/perception/fast_math.hpp"
 #include "sightline/perception/image_filters.hpp"
@@ -125,8 +126,16 @@ void NormalEstimator::estimate(const RangeImage& image,
     interleave(nx, ny, nz, 1, cols - 1, out + 3 * n * row);
     estimate_pixel(image, row, 0, normals);  // the wrapping columns
     estimate_pixel(image, row, cols - 1, normals);
-    for (int col = 1; col + 1 < cols; ++col) {
+    // Most of a row needs nothing more: skip eight zero marks at a time.
+    for (int col = 1; col + 1 < cols;) {
+      std::uint64_t eight = 0;
+      if (col + 8 < cols) std::memcpy(&eight, rest_.data() + col, sizeof eight);
+      if (col + 8 < cols && eight == 0) {
+        col += 8;
+        continue;
+      }
       if (rest_[col]) estimate_pixel(image, row, col, normals);
+      ++col;
     }
   }
 }
