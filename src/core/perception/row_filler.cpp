@@ -1,5 +1,7 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "sightline/perception/fast_math.hpp"
 #include "sightline/perception/image_filters.hpp"
@@ -51,6 +53,13 @@ std::uint32_t RowFiller::fill(RangeImage& image) {
               options_.max_gap_rows, max_jump, last_valid_row_.data(), last_range_.data(),
               anchor_.data());
     for (int col = 0; col < cols; ++col) {
+      // Most pixels close no gap (anchor -1, all bits set): skip four such at a time.
+      std::uint64_t four[2] = {0, 0};
+      if (col + 4 <= cols) std::memcpy(four, anchor_.data() + col, sizeof four);
+      if ((four[0] & four[1]) == ~std::uint64_t{0}) {
+        col += 3;
+        continue;
+      }
       const int last = anchor_[col];
       if (last < 0) continue;
       const int gap = row - last - 1;
