@@ -77,6 +77,8 @@ planner:
   mark_band_m: 1.0             # depth band in front of the seen surface that is marked too [m]
   resolved_range_wide_m: 3.5   # a capture observes surfaces up to this range at the widest zoom,
                                # farther in proportion to the magnification [m]
+  resolved_object_size_m: 0.5  # ... for an object this large; a smaller proposal's voxels count as
+                               # seen only from proportionally nearer (same pixels on target) [m]
   map:
     voxel_size_m: 0.2          # observed-voxel map resolution [m]
     capacity: 262144           # voxels held (preallocated); the oldest are evicted beyond

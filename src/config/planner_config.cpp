@@ -39,6 +39,8 @@ planner::PlannerConfig parse_planner_config(Section s) {
   c.frustum_max_range_m = s.number("frustum_max_range_m", c.frustum_max_range_m, 0.1, 1000.0);
   c.mark_band_m = s.number("mark_band_m", c.mark_band_m, 0.0, 100.0);
   c.resolved_range_wide_m = s.number("resolved_range_wide_m", c.resolved_range_wide_m, 0.1, 1000.0);
+  c.resolved_object_size_m =
+      s.number("resolved_object_size_m", c.resolved_object_size_m, 0.01, 100.0);
   s.finish();
   return c;
 }

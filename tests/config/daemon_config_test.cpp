@@ -40,6 +40,7 @@ void expect_default_planner(const planner::PlannerConfig& p) {
   EXPECT_EQ(p.frustum_max_range_m, d.frustum_max_range_m);
   EXPECT_EQ(p.mark_band_m, d.mark_band_m);
   EXPECT_EQ(p.resolved_range_wide_m, d.resolved_range_wide_m);
+  EXPECT_EQ(p.resolved_object_size_m, d.resolved_object_size_m);
   EXPECT_EQ(p.map.voxel_size_m, d.map.voxel_size_m);
   EXPECT_EQ(p.map.capacity, d.map.capacity);
   EXPECT_EQ(p.map.evict_fraction, d.map.evict_fraction);
@@ -60,7 +61,7 @@ TEST(PlannerConfig, ReadsEveryKey) {
       parse(
           "planner:\n  image_fraction: 0.3\n  min_unobserved_voxels: 9\n  max_range_m: 30\n"
           "  frustum_rays_h: 16\n  frustum_rays_v: 8\n  frustum_max_range_m: 20\n"
-          "  mark_band_m: 0.5\n  resolved_range_wide_m: 5\n"
+          "  mark_band_m: 0.5\n  resolved_range_wide_m: 5\n  resolved_object_size_m: 0.3\n"
           "  map: {voxel_size_m: 0.1, capacity: 4096, evict_fraction: 0.25}\n"
           "  queue: {capacity: 8, stale_after_s: 3, order: oldest_first, merge_margin_deg: 2}\n")
           .planner;
@@ -72,6 +73,7 @@ TEST(PlannerConfig, ReadsEveryKey) {
   EXPECT_EQ(p.frustum_max_range_m, 20.0);
   EXPECT_EQ(p.mark_band_m, 0.5);
   EXPECT_EQ(p.resolved_range_wide_m, 5.0);
+  EXPECT_EQ(p.resolved_object_size_m, 0.3);
   EXPECT_EQ(p.map.voxel_size_m, 0.1);
   EXPECT_EQ(p.map.capacity, 4096U);
   EXPECT_EQ(p.map.evict_fraction, 0.25);
@@ -84,6 +86,9 @@ TEST(PlannerConfig, ReadsEveryKey) {
 TEST(PlannerConfig, ErrorsNameKeyAndLine) {
   std::string e = error_of("planner:\n  image_fraction: 0.5\n  max_range_m: -1\n");
   EXPECT_NE(e.find("test.yaml:3: planner.max_range_m"), std::string::npos) << e;
+  e = error_of("planner:\n  mark_band_m: 1.0\n  resolved_object_size_m: 0\n");
+  EXPECT_NE(e.find("test.yaml:3: planner.resolved_object_size_m"), std::string::npos) << e;
+  EXPECT_NE(e.find("allowed: 0.01 to 100"), std::string::npos) << e;
   e = error_of("planner:\n  queue:\n    order: random\n");
   EXPECT_NE(e.find("test.yaml:3: planner.queue.order"), std::string::npos) << e;
   EXPECT_NE(e.find("nearest_first, oldest_first"), std::string::npos) << e;

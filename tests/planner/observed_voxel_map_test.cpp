@@ -56,6 +56,25 @@ TEST(ObservedVoxelMap, RayMarksUpToTheSurfaceAndNoFarther) {
   EXPECT_FALSE(map.observed({0, 1, 0}));
 }
 
+TEST(ObservedVoxelMap, KeepsTheFinestViewOfEachVoxel) {
+  ObservedVoxelMap map({0.5, 1024, 0.125});
+  // Magnification 4: the ray enters the voxel x = 3.0 .. 3.5 m at 2.75 m from its origin, so
+  // the voxel is resolved as from 2.75 / 4 = 0.6875 m at the widest zoom.
+  map.mark_ray({0.25, 0.25, 0.25}, {1, 0, 0}, 3.0, 1.0, 2.0, 4.0);
+  const VoxelKey far = map.key_of({3.25, 0.25, 0.25});
+  EXPECT_TRUE(map.observed_within(far, 0.7));
+  EXPECT_FALSE(map.observed_within(far, 0.68));
+  map.mark(far, 2.0, 2.0);  // a coarser later view does not make it coarser
+  EXPECT_TRUE(map.observed_within(far, 0.7));
+  map.mark(far, 3.0, 0.5);
+  EXPECT_TRUE(map.observed_within(far, 0.6));
+  EXPECT_FALSE(map.observed_within(map.key_of({9.0, 0.25, 0.25}), 100.0));
+  // The box test applies the same bound to every voxel it looks at.
+  const Eigen::Vector3d eye(0.25, 0.25, 0.25);
+  EXPECT_EQ(map.visible_coverage(eye, {3.5, 0.25, 0.25}, {0.4, 0.4, 0.4}, 0.6).unobserved, 0);
+  EXPECT_EQ(map.visible_coverage(eye, {3.5, 0.25, 0.25}, {0.4, 0.4, 0.4}, 0.4).unobserved, 1);
+}
+
 TEST(ObservedVoxelMap, BoxCoverageCountsUnseenVoxels) {
   ObservedVoxelMap map({1.0, 1024, 0.125});
   // A 2 x 2 x 2 m box at the origin spans voxels -1..1 on each axis: 27 samples.

@@ -123,6 +123,36 @@ TEST(WaypointPlanner, AWideViewDoesNotMarkWhatItCannotResolve) {
   EXPECT_TRUE(planner.plan(proposal_of(front, 0.3)).unique());
 }
 
+TEST(WaypointPlanner, AViewZoomedForALargeObjectDoesNotResolveASmallOneBehindIt) {
+  // The view for a 1 m box at 8 m (magnification ~3.4) also holds a 0.2 m box at 10 m: a
+  // widest-zoom view from ~2.9 m, enough for the 1 m box, not for one 0.2 m across (1.4 m).
+  const Box large{{8, 0, 0}, {1.0, 1.0, 1.0}};
+  const Box small{{10, 0.9, 0}, {0.2, 0.2, 0.2}};
+  World world{{large, small}};
+  PlannerConfig config = test_config();
+  config.resolved_range_wide_m = 3.5;
+  config.resolved_object_size_m = 0.5;
+  WaypointPlanner planner(test::fast_visca_head(), config);
+  ASSERT_TRUE(planner.plan(proposal_of(large, 0.0)).unique());
+  Waypoint w;
+  ASSERT_TRUE(planner.next(0.1, w));
+  const double magnification = 48.0 / ptz::hfov_deg_at_zoom(planner.head(), w.pose.zoom);
+  ASSERT_GT(magnification, 2.5);
+  ASSERT_LT(magnification, 4.5);
+  planner.mark_observed(Eigen::Isometry3d::Identity(), w.pose, world, 0.2);
+  // The small box's face was in the view and within its range...
+  EXPECT_TRUE(planner.map().observed(planner.map().key_of({9.85, 0.9, 0.0})));
+  // ...but not resolved: it still gets its own look; the large one does not.
+  EXPECT_EQ(planner.plan(proposal_of(large, 0.3)).skip, SkipReason::kAlreadyObserved);
+  const PlanResult look = planner.plan(proposal_of(small, 0.3));
+  ASSERT_TRUE(look.unique()) << skip_reason_name(look.skip);
+  // Once the camera zoomed in on it, it is seen.
+  ASSERT_TRUE(planner.next(0.4, w));
+  ASSERT_NEAR(w.center_world.y(), 0.9, 1e-9);
+  planner.mark_observed(Eigen::Isometry3d::Identity(), w.pose, world, 0.5);
+  EXPECT_EQ(planner.plan(proposal_of(small, 0.6)).skip, SkipReason::kAlreadyObserved);
+}
+
 TEST(WaypointPlanner, NoObservedObjectIsRevisitedOverManyFrames) {
   // Six objects around the robot re-proposed every frame (as clustering does) for 20 frames.
   const std::vector<Box> boxes = {

@@ -1,6 +1,7 @@
 #pragma once
 // Which parts of the world the camera has already looked at: a fixed-capacity hash of world
-// voxels, each holding the time it was last observed (presence = observed). The paper used
+// voxels, each holding the time it was last observed (presence = observed) and how finely the
+// best view of it resolved it (see `wide_range_m`). The paper used
 // Voxblox; a flat open-addressing table is enough here, allocates only at construction and
 // evicts the oldest entries by age when full, counting what it evicts.
 
@@ -42,24 +43,32 @@ class ObservedVoxelMap {
   VoxelKey key_of(const Eigen::Vector3d& p_world) const;
   Eigen::Vector3d center_of(const VoxelKey& key) const;
 
-  // Marks a voxel observed at `t_s` (keeps the latest time). Evicts by age when full.
-  void mark(const VoxelKey& key, double t_s);
+  // Marks a voxel observed at `t_s` (keeps the latest time) by a view that resolved it like a
+  // widest-zoom view from `wide_range_m` would (range / magnification: the same pixels on
+  // target; keeps the finest, i.e. smallest). Evicts by age when full.
+  void mark(const VoxelKey& key, double t_s, double wide_range_m = 0.0);
   bool observed(const VoxelKey& key) const;
+  // Observed by a view at least as fine as a widest-zoom view from `max_wide_range_m`.
+  bool observed_within(const VoxelKey& key, double max_wide_range_m) const;
   // False if never observed (or evicted).
   bool last_observed_s(const VoxelKey& key, double& t_s) const;
 
   // Marks the voxels along a ray from `origin` between `from_m` and `length_m` (the surface
-  // voxel at `length_m` included).
+  // voxel at `length_m` included). A voxel at distance s is resolved as from s / magnification.
   void mark_ray(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_dir, double length_m,
-                double t_s, double from_m = 0.0);
+                double t_s, double from_m = 0.0, double magnification = 0.0);
 
   // Voxels of the axis-aligned box (centre, full extent), at most 32 samples per axis.
   BoxCoverage coverage(const Eigen::Vector3d& center, const Eigen::Vector3d& extent_m) const;
   // The box's voxels a camera at `eye` can see: for a lattice of points in the box, the first
   // voxel inside the box along the line of sight (distinct voxels counted once). The camera
-  // marks surfaces, never the inside of an object, so this is what "seen" can mean.
+  // marks surfaces, never the inside of an object, so this is what "seen" can mean. A voxel
+  // counts as seen only if a view resolved it at least as finely as `max_wide_range_m` says
+  // (observed_within): a small object needs a finer view than a large one.
   BoxCoverage visible_coverage(const Eigen::Vector3d& eye, const Eigen::Vector3d& center,
-                               const Eigen::Vector3d& extent_m) const;
+                               const Eigen::Vector3d& extent_m,
+                               double max_wide_range_m = kAnyResolution) const;
+  static constexpr double kAnyResolution = 1e300;
 
   std::size_t size() const { return size_; }
   std::size_t capacity() const { return config_.capacity; }
@@ -70,6 +79,7 @@ class ObservedVoxelMap {
  private:
   struct Slot {
     VoxelKey key;
+    float wide_range_m = 0.0F;  // finest view so far (fits the padding after the key)
     double t_s = 0.0;
     bool used = false;
   };

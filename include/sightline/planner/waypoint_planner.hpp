@@ -35,6 +35,12 @@ struct PlannerConfig {
   // proportion to the magnification. Without it a wide view taken for a near object would mark
   // a distant one behind it as seen, and that one would never get its own zoomed look.
   double resolved_range_wide_m = 3.5;
+  // ... for an object this large. A smaller one needs proportionally more magnification for the
+  // same pixels on target: a proposal's voxels count as seen only where a view resolved them
+  // like a widest-zoom view from resolved_range_wide_m * size / resolved_object_size_m (size:
+  // the proposal's largest extent; larger objects are held to resolved_range_wide_m). Without
+  // it, a view zoomed for a 0.5 m object 15 m away marks a 7 cm rope coil 23 m away as seen.
+  double resolved_object_size_m = 0.5;
 };
 
 // What the planner needs of a proposal (the perception output maps onto this).
@@ -87,6 +93,8 @@ class WaypointPlanner {
   // Aims at the proposal and checks the map, without queueing (replay uses this for
   // pan_deg/tilt_deg/zoom/unique).
   PlanResult evaluate(const ProposalView& proposal) const;
+  // The finest-view requirement for an object of this extent (resolved_object_size_m).
+  double max_wide_range_m(const Eigen::Vector3d& extent_m) const;
   // evaluate(), then queue or merge the waypoint if the proposal is unique.
   PlanResult plan(const ProposalView& proposal);
   // The next waypoint to visit: stale ones are dropped, and ones whose object a capture has
@@ -128,6 +136,7 @@ void WaypointPlanner::mark_observed(const Eigen::Isometry3d& T_world_lidar,
   const double vfov = ptz::vfov_deg_for_hfov(hfov / kRadPerDeg, head_.image_aspect) * kRadPerDeg;
   const Eigen::Vector3d origin = T_world_camera.translation();
   const double magnification = ptz::hfov_deg_at_zoom(head_, head_.zoom_min) * kRadPerDeg / hfov;
+  // (the map keeps range / magnification per voxel: how finely this view resolved it)
   const double resolved_m = config_.resolved_range_wide_m * magnification;
   const int nh = std::max(config_.frustum_rays_h, 1);
   const int nv = std::max(config_.frustum_rays_v, 1);
@@ -145,7 +154,7 @@ void WaypointPlanner::mark_observed(const Eigen::Isometry3d& T_world_lidar,
       const double length = std::min(std::isfinite(depth) ? depth : config_.frustum_max_range_m,
                                      config_.frustum_max_range_m);
       if (length > resolved_m) continue;  // too far to be resolved at this zoom
-      map_.mark_ray(origin, dir, length, t_s, length - config_.mark_band_m);
+      map_.mark_ray(origin, dir, length, t_s, length - config_.mark_band_m, magnification);
     }
   }
   ++counters_.captures_marked;

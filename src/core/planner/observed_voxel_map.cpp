@@ -54,24 +54,31 @@ std::size_t ObservedVoxelMap::slot_of(const VoxelKey& key) const {
   return i;
 }
 
-void ObservedVoxelMap::mark(const VoxelKey& key, double t_s) {
+void ObservedVoxelMap::mark(const VoxelKey& key, double t_s, double wide_range_m) {
   ++counters_.marks;
+  const float wide = static_cast<float>(std::max(wide_range_m, 0.0));
   std::size_t i = slot_of(key);
   if (slots_[i].used) {
     slots_[i].t_s = std::max(slots_[i].t_s, t_s);
+    slots_[i].wide_range_m = std::min(slots_[i].wide_range_m, wide);
     return;
   }
   if (size_ >= config_.capacity) {
     evict_oldest();
     i = slot_of(key);
   }
-  slots_[i] = {key, t_s, true};
+  slots_[i] = {key, wide, t_s, true};
   ++size_;
   ++counters_.inserts;
 }
 
 bool ObservedVoxelMap::observed(const VoxelKey& key) const {
   return slots_[slot_of(key)].used;
+}
+
+bool ObservedVoxelMap::observed_within(const VoxelKey& key, double max_wide_range_m) const {
+  const Slot& s = slots_[slot_of(key)];
+  return s.used && s.wide_range_m <= max_wide_range_m;
 }
 
 bool ObservedVoxelMap::last_observed_s(const VoxelKey& key, double& t_s) const {
@@ -114,7 +121,7 @@ void ObservedVoxelMap::evict_oldest() {
 }
 
 void ObservedVoxelMap::mark_ray(const Eigen::Vector3d& origin, const Eigen::Vector3d& unit_dir,
-                                double length_m, double t_s, double from_m) {
+                                double length_m, double t_s, double from_m, double magnification) {
   const double step = config_.voxel_size_m * 0.5;
   const double end = std::max(length_m, 0.0) + step;  // include the voxel the surface is in
   const double start = std::clamp(from_m, 0.0, end);
@@ -126,7 +133,7 @@ void ObservedVoxelMap::mark_ray(const Eigen::Vector3d& origin, const Eigen::Vect
     const double s = std::min(start + i * step, end);
     const VoxelKey k = key_of(origin + s * unit_dir);
     if (k == last) continue;
-    mark(k, t_s);
+    mark(k, t_s, magnification > 0.0 ? s / magnification : 0.0);
     last = k;
   }
 }
@@ -157,7 +164,8 @@ BoxCoverage ObservedVoxelMap::coverage(const Eigen::Vector3d& center,
 
 BoxCoverage ObservedVoxelMap::visible_coverage(const Eigen::Vector3d& eye,
                                                const Eigen::Vector3d& center,
-                                               const Eigen::Vector3d& extent_m) const {
+                                               const Eigen::Vector3d& extent_m,
+                                               double max_wide_range_m) const {
   constexpr int kPerAxis = 6;  // 216 lines of sight at most
   constexpr int kMaxKeys = kPerAxis * kPerAxis * kPerAxis;
   VoxelKey keys[kMaxKeys];
@@ -192,7 +200,7 @@ BoxCoverage ObservedVoxelMap::visible_coverage(const Eigen::Vector3d& eye,
         if (seen_before) continue;
         keys[count++] = key;
         ++c.voxels;
-        if (!observed(key)) ++c.unobserved;
+        if (!observed_within(key, max_wide_range_m)) ++c.unobserved;
       }
     }
   }

@@ -38,6 +38,11 @@ Eigen::Isometry3d camera_in_lidar(const ptz::HeadModel& model, const ptz::PtzPos
 WaypointPlanner::WaypointPlanner(const ptz::HeadModel& head, const PlannerConfig& config)
     : head_(head), config_(config), map_(config.map), queue_(config.queue) {}
 
+double WaypointPlanner::max_wide_range_m(const Eigen::Vector3d& extent_m) const {
+  const double size = extent_m.cwiseAbs().maxCoeff();
+  return config_.resolved_range_wide_m * std::min(size / config_.resolved_object_size_m, 1.0);
+}
+
 PlanResult WaypointPlanner::evaluate(const ProposalView& p) const {
   PlanResult r;
   ptz::AimRequest request;
@@ -73,7 +78,8 @@ PlanResult WaypointPlanner::evaluate(const ProposalView& p) const {
     r.skip = SkipReason::kTooFar;
     return r;
   }
-  r.coverage = map_.visible_coverage(w.eye_world, p.center_world, p.extent_m);
+  r.coverage =
+      map_.visible_coverage(w.eye_world, p.center_world, p.extent_m, max_wide_range_m(p.extent_m));
   const int needed = std::min(config_.min_unobserved_voxels, std::max(r.coverage.voxels, 1));
   if (r.coverage.unobserved < needed) r.skip = SkipReason::kAlreadyObserved;
   return r;
@@ -109,7 +115,8 @@ PlanResult WaypointPlanner::plan(const ProposalView& p) {
 
 bool WaypointPlanner::next(double now_s, Waypoint& out) {
   while (queue_.pop(now_s, out)) {
-    const BoxCoverage c = map_.visible_coverage(out.eye_world, out.center_world, out.extent_m);
+    const BoxCoverage c = map_.visible_coverage(out.eye_world, out.center_world, out.extent_m,
+                                                max_wide_range_m(out.extent_m));
     const int needed = std::min(config_.min_unobserved_voxels, std::max(c.voxels, 1));
     if (c.unobserved >= needed) return true;
     ++counters_.skipped_at_pop;
