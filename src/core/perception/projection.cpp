@@ -145,27 +145,36 @@ void Projector::scatter(const Chunk& chunk, int n, std::uint32_t first_index,
                         ProjectionCounters& counters) {
   const int rows = options_.rows;
   const int cols = options_.cols;
+  // Counted in locals: increments through the reference would be a store and reload per point,
+  // a dependency chain through memory across the whole loop.
+  std::uint32_t projected = 0;
+  std::uint32_t outside_range = 0;
+  std::uint32_t outside_elevation = 0;
+  std::uint64_t* keys = keys_.data();
   for (int j = 0; j < n; ++j) {
     const int bin = chunk.bin[j];
     if (bin < 0) {
-      ++(bin == kOutsideRange ? counters.outside_range : counters.outside_elevation);
+      ++(bin == kOutsideRange ? outside_range : outside_elevation);
       continue;
     }
     const float s = chunk.sine[j];
     int row = row_of_bin_[bin];
     if (s >= row_top_sin_[row]) {
       if (++row >= rows) {
-        ++counters.outside_elevation;
+        ++outside_elevation;
         continue;
       }
     }
-    ++counters.projected;
+    ++projected;
     const std::uint64_t key =
         static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(chunk.range[j])) << 32 |
         (first_index + static_cast<std::uint32_t>(j));
-    std::uint64_t& slot = keys_[static_cast<std::size_t>(row) * cols + chunk.col[j]];
+    std::uint64_t& slot = keys[static_cast<std::size_t>(row) * cols + chunk.col[j]];
     slot = key < slot ? key : slot;
   }
+  counters.projected += projected;
+  counters.outside_range += outside_range;
+  counters.outside_elevation += outside_elevation;
 }
 
 namespace {
