@@ -243,34 +243,50 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
       }
     }
   }
+  const float* xyz = image.xyz.data()->data();
+  const float* smoothed = smoothed_.data();
+  const float* height = height_.data();
+  const std::int32_t* partners = partner_.data();
+  std::int32_t* label = labels.data();
+  const int pixels = rows * cols;
+  const double inv_cols = 1.0 / cols;
   while (!queue_.empty()) {
     const int p = queue_.pop();
-    const int row = p / cols;
-    const int col = p - row * cols;
-    const float a = smoothed_[p];
+    // p / cols without a division (it stalls the loop): (p + 0.5) / cols is at least 0.5 / cols
+    // from an integer, far more than the rounding error of the double product.
+    const int col = p - static_cast<int>((p + 0.5) * inv_cols) * cols;
+    const float a = smoothed[p];
     // tan by its series (the threshold needs no libm call per pixel; < 1% off up to 30 deg).
     const float t = std::min(a + step, cap);
     const float tan_allowed = t + t * t * t * (1.0F / 3.0F + t * t * (2.0F / 15.0F));
-    const int neighbour[4] = {
-        row * cols + (col + 1 == cols ? 0 : col + 1), row + 1 < rows ? p + cols : -1,
-        row * cols + (col == 0 ? cols - 1 : col - 1), row > 0 ? p - cols : -1};
-    for (const int q : neighbour) {
-      if (q < 0 || labels[q] != label::kNone) continue;
-      const float b = smoothed_[q];
-      if (std::isnan(b) || b > cap || std::fabs(b - a) > step) continue;
+    const float* xp = xyz + 3 * p;
+    const float hp = height[p];
+    const auto visit = [&](int q) {
+      if (label[q] != label::kNone) return;
+      const float b = smoothed[q];
+      if (std::isnan(b) || b > cap || std::fabs(b - a) > step) return;
       // Against its baseline partner too: a wall's foot bends up gradually (each row only a
       // few degrees steeper than the last), but not gradually against a pixel 15 cm away.
-      const int partner = partner_[q];
-      const float c = partner >= 0 ? smoothed_[partner] : b;
-      if (!std::isnan(c) && std::fabs(b - c) > bend) continue;
-      const Eigen::Vector3f d = image.xyz[q] - image.xyz[p];
-      const float dh = height_[q] - height_[p];
-      const float horizontal = std::sqrt(std::max(0.0F, d.squaredNorm() - dh * dh));
-      if (std::fabs(dh) > height_step + tan_allowed * horizontal) continue;
-      labels[q] = label::kGround;
+      const int partner = partners[q];
+      const float c = partner >= 0 ? smoothed[partner] : b;
+      if (!std::isnan(c) && std::fabs(b - c) > bend) return;
+      // |xq - xp|^2 as Eigen's squaredNorm sums it (e0^2 + (e1^2 + e2^2)).
+      const float* xq = xyz + 3 * q;
+      const float e0 = xq[0] - xp[0];
+      const float e1 = xq[1] - xp[1];
+      const float e2 = xq[2] - xp[2];
+      const float dh = height[q] - hp;
+      const float horizontal = std::sqrt(std::max(0.0F, e0 * e0 + (e1 * e1 + e2 * e2) - dh * dh));
+      if (std::fabs(dh) > height_step + tan_allowed * horizontal) return;
+      label[q] = label::kGround;
       queue_.push(q);
       ++ground;
-    }
+    };
+    // Right, up, left, down (columns wrap at 360 deg), in this order: the growth depends on it.
+    visit(col + 1 == cols ? p + 1 - cols : p + 1);
+    if (p + cols < pixels) visit(p + cols);
+    visit(col == 0 ? p + cols - 1 : p - 1);
+    if (p >= cols) visit(p - cols);
   }
   return ground;
 }
