@@ -122,8 +122,10 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
   for (int row = 0; row < rows; ++row) {
     for (int col = 0; col < cols; ++col) {
       const int p = row * cols + col;
-      partner_[p] = -1;  // (dx, dy, dz of a pixel without partner are ignored)
-      if (!(range[p] > 0.0F)) continue;
+      if (!(range[p] > 0.0F)) {
+        partner_[p] = -1;
+        continue;
+      }
       const float x0 = xyz[3 * p];
       const float x1 = xyz[3 * p + 1];
       const float x2 = xyz[3 * p + 2];
@@ -152,7 +154,7 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
         below = 1;
       } else if (guess >= 1 && far_enough(guess)) {
         int k = guess;
-        while (k > 1 && far_enough(k - 1)) --k;
+        while (k > 2 && far_enough(k - 1)) --k;  // (not to 1: far_enough(1) failed above)
         partner = p - k * cols;
         below = k;
       } else if (guess >= 1) {
@@ -183,8 +185,8 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
         }
       }
       if (below > 0) hint_[col] = below;
+      partner_[p] = partner;  // (dx, dy, dz of a pixel without partner are ignored)
       if (partner < 0) continue;
-      partner_[p] = partner;
       dx[col] = x0 - xyz[3 * partner];
       dy[col] = x1 - xyz[3 * partner + 1];
       dz[col] = x2 - xyz[3 * partner + 2];
