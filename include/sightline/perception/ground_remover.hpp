@@ -49,7 +49,7 @@ class GroundRemover {
   std::vector<std::int32_t> partner_;  // the pixel the inclination was measured against
   std::vector<float> row_d_;           // one row of x - x_partner, as x, y, z arrays
   std::vector<int> hint_;              // per column: row offset of the last partner below
-  PixelQueue queue_;
+  std::vector<std::int32_t> queue_;    // the BFS queue, one slot per pixel
   float coefficients_[9] = {};
   int half_window_ = 0;
 };

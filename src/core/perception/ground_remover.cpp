@@ -229,7 +229,11 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
   const float height_step = static_cast<float>(options_.max_height_step_m);
   const float bend = static_cast<float>(options_.max_bend_deg * kDegToRad);
   std::uint32_t ground = 0;
-  queue_.clear();
+  // The BFS queue: every pixel enters at most once (it is labelled ground as it enters), so a
+  // plain array of all pixels with a read and a write index, no ring buffer.
+  std::int32_t* queue = queue_.data();
+  std::size_t head = 0;
+  std::size_t tail = 0;
   // Seeds: flat pixels among the lowest valid rows of every column.
   for (int col = 0; col < cols; ++col) {
     int seen = 0;
@@ -240,7 +244,7 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
       const float a = smoothed_[p];
       if (!std::isnan(a) && a < start && labels[p] == label::kNone) {
         labels[p] = label::kGround;
-        queue_.push(p);
+        queue[tail++] = p;
         ++ground;
       }
     }
@@ -252,8 +256,8 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
   std::int32_t* label = labels.data();
   const int pixels = rows * cols;
   const double inv_cols = 1.0 / cols;
-  while (!queue_.empty()) {
-    const int p = queue_.pop();
+  while (head != tail) {
+    const int p = queue[head++];
     // p / cols without a division (it stalls the loop): (p + 0.5) / cols is at least 0.5 / cols
     // from an integer, far more than the rounding error of the double product.
     const int col = p - static_cast<int>((p + 0.5) * inv_cols) * cols;
@@ -281,7 +285,7 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
       const float horizontal = std::sqrt(std::max(0.0F, e0 * e0 + (e1 * e1 + e2 * e2) - dh * dh));
       if (std::fabs(dh) > height_step + tan_allowed * horizontal) return;
       label[q] = label::kGround;
-      queue_.push(q);
+      queue[tail++] = q;
       ++ground;
     };
     // Right, up, left, down (columns wrap at 360 deg), in this order: the growth depends on it.
