@@ -148,6 +148,8 @@ perception:
     normal_std_max: 0.999     # more spread means no normals at all: a sliver (1 = off)
     intensity_mean_min: 30.0  # cluster mean intensity; dim wall patches pass I_min pixel by pixel
     height_max_m: 1.3         # world z extent; door frames, wall edges are taller (0 = off) [m]
+    thickness_ratio_min: 0.06 # sqrt(smallest / middle PCA eigenvalue); door leaves and wall
+                              # patches are planes (0.03-0.05), artifacts solid (0 = off)
   proposals:
     enabled: true             # merge clusters one camera view covers
     fov_wide_deg: 60.0        # PTZ horizontal field of view, widest zoom [deg]

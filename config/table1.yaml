@@ -14,3 +14,4 @@ perception:
     normal_std_max: 1.0       # no ceiling on the normal spread
     intensity_mean_min: 0.0   # no mean-intensity floor
     height_max_m: 0.0         # no height limit
+    thickness_ratio_min: 0.0  # no flatness test

@@ -74,6 +74,7 @@ const std::array kFields = {
     SIGHTLINE_FIELD("perception.filters.normal_std_max", filter.normal_std_max),
     SIGHTLINE_FIELD("perception.filters.intensity_mean_min", filter.intensity_mean_min),
     SIGHTLINE_FIELD("perception.filters.height_max_m", filter.height_max_m),
+    SIGHTLINE_FIELD("perception.filters.thickness_ratio_min", filter.thickness_ratio_min),
     SIGHTLINE_FIELD("perception.proposals.enabled", merge.enabled),
     SIGHTLINE_FIELD("perception.proposals.fov_wide_deg", merge.fov_wide_deg),
     SIGHTLINE_FIELD("perception.proposals.fov_tele_deg", merge.fov_tele_deg),

@@ -1,6 +1,7 @@
 // The cluster filters on small constructed clusters with known answers: the paper's bounds, the
-// range-scaled point minimum, the normal-spread ceiling, the mean-intensity floor and the height
-// limit, each off with the paper's values. Plus the statistics ClusterAnalyzer derives for them.
+// range-scaled point minimum, the normal-spread ceiling, the mean-intensity floor, the height
+// limit and the thickness floor, each off with the paper's values. Plus the statistics
+// ClusterAnalyzer derives for them.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -26,11 +27,12 @@ FilterOptions table1() {
   o.normal_std_max = 1.0;
   o.intensity_mean_min = 0.0;
   o.height_max_m = 0.0;
+  o.thickness_ratio_min = 0.0;
   return o;
 }
 
 // A cluster that passes the paper's filters: 200 points, 0.05 m^3, normals spread 0.5,
-// mean intensity 40, 0.4 m tall, 4 m away.
+// mean intensity 40, 0.4 m tall, solid (thickness ratio 0.4), 4 m away.
 Cluster object_like() {
   Cluster c;
   c.moments.points = 200;
@@ -38,6 +40,7 @@ Cluster object_like() {
   c.normal_std = 0.5F;
   c.mean_intensity = 40.0F;
   c.extent_world = Eigen::Vector3f(0.4F, 0.3F, 0.4F);
+  c.thickness_ratio = 0.4F;
   c.range_m = 4.0F;
   return c;
 }
@@ -113,6 +116,27 @@ TEST(ClusterFilters, NormalSpreadCeilingMeanIntensityFloorAndHeightLimit) {
   EXPECT_EQ(apply_filters(o, c), RejectedBy::kVolume);
   c.extent_world.z() = 1.3F;
   EXPECT_EQ(apply_filters(o, c), RejectedBy::kNone);
+}
+
+TEST(ClusterFilters, ThicknessFloorRejectsADoorLeafAndKeepsSolidObjects) {
+  // The strip of an urban door leaf below its window as the robot passes it 1.5 m away: bright
+  // enough, under 1.3 m, normals spread by range noise, but a plane (as measured in replay).
+  Cluster door = object_like();
+  door.moments.points = 3000;
+  door.volume_m3 = 0.012F;
+  door.normal_std = 0.32F;
+  door.mean_intensity = 46.0F;
+  door.extent_world = Eigen::Vector3f(0.31F, 0.04F, 0.97F);
+  door.thickness_ratio = 0.04F;
+  door.range_m = 1.5F;
+  const FilterOptions tuned;
+  EXPECT_EQ(apply_filters(tuned, door), RejectedBy::kVolume);
+  EXPECT_EQ(apply_filters(table1(), door), RejectedBy::kNone);  // the paper has no such test
+  door.thickness_ratio = 0.061F;                                // just above the floor: kept
+  EXPECT_EQ(apply_filters(tuned, door), RejectedBy::kNone);
+  Cluster rope = object_like();  // a rope coil's top seen at a low angle: thin but not flat
+  rope.thickness_ratio = 0.12F;
+  EXPECT_EQ(apply_filters(tuned, rope), RejectedBy::kNone);
 }
 
 // A tiny image: a flat square patch (cluster 1) and a thick cross of three segments (cluster

@@ -41,6 +41,7 @@ TEST(PerceptionConfig, TheShippedFileHoldsTheDefaults) {
   EXPECT_DOUBLE_EQ(p.filter.normal_std_max, defaults.normal_std_max);
   EXPECT_DOUBLE_EQ(p.filter.intensity_mean_min, defaults.intensity_mean_min);
   EXPECT_DOUBLE_EQ(p.filter.height_max_m, defaults.height_max_m);
+  EXPECT_DOUBLE_EQ(p.filter.thickness_ratio_min, defaults.thickness_ratio_min);
 }
 
 TEST(PerceptionConfig, TableOneFileHoldsThePapersFilters) {
@@ -56,6 +57,7 @@ TEST(PerceptionConfig, TableOneFileHoldsThePapersFilters) {
   EXPECT_DOUBLE_EQ(f.normal_std_max, 1.0);
   EXPECT_DOUBLE_EQ(f.intensity_mean_min, 0.0);
   EXPECT_DOUBLE_EQ(f.height_max_m, 0.0);
+  EXPECT_DOUBLE_EQ(f.thickness_ratio_min, 0.0);
   EXPECT_DOUBLE_EQ(c.perception.label.intensity_min, 25.0);
 }
 
@@ -88,6 +90,11 @@ TEST(PerceptionConfig, ErrorsNameFileLineAndKey) {
   const std::string height = error_of("perception:\n  filters:\n    height_max_m: -1\n");
   EXPECT_NE(height.find("test.yaml:3"), std::string::npos) << height;
   EXPECT_NE(height.find("perception.filters.height_max_m"), std::string::npos) << height;
+  const std::string flat =
+      error_of("perception:\n  filters:\n    height_max_m: 1.3\n    thickness_ratio_min: 1.5\n");
+  EXPECT_NE(flat.find("test.yaml:4"), std::string::npos) << flat;
+  EXPECT_NE(flat.find("perception.filters.thickness_ratio_min"), std::string::npos) << flat;
+  EXPECT_NE(flat.find("allowed: 0 to 1"), std::string::npos) << flat;
 }
 
 }  // namespace

@@ -95,6 +95,10 @@ struct FilterOptions {
   // Vertical extent (world z) at most this: door frames and wall edges span floor to head
   // height, the SubT artifacts are at most ~1 m tall. 0 = off (Table 1).
   double height_max_m = 1.3;
+  // Thickness ratio (sqrt of the smallest over the middle PCA eigenvalue of the points) at
+  // least this: a door leaf or wall patch is a plane (0.03-0.05 at 8 mm range noise), the
+  // artifacts are solid (>= 0.1 in 99 % of their clusters on the simulated missions). 0 = off.
+  double thickness_ratio_min = 0.06;
 };
 
 struct MergeOptions {

@@ -67,6 +67,7 @@ RejectedBy apply_filters(const FilterOptions& o, const Cluster& c) {
   if (points < points_min_at(o, c.range_m) || points > o.points_max) return RejectedBy::kPoints;
   if (c.volume_m3 < o.volume_min_m3 || c.volume_m3 > o.volume_max_m3) return RejectedBy::kVolume;
   if (o.height_max_m > 0.0 && c.extent_world.z() > o.height_max_m) return RejectedBy::kVolume;
+  if (c.thickness_ratio < o.thickness_ratio_min) return RejectedBy::kVolume;  // a flat patch
   if (!(c.normal_std > o.normal_std_min) || c.normal_std > o.normal_std_max) {
     return RejectedBy::kNormals;
   }
