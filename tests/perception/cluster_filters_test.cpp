@@ -119,13 +119,11 @@ TEST(ClusterFilters, NormalSpreadCeilingMeanIntensityFloorAndHeightLimit) {
 }
 
 TEST(ClusterFilters, ThicknessFloorRejectsADoorLeafAndKeepsSolidObjects) {
-  // The strip of an urban door leaf below its window as the robot passes it 1.5 m away: bright
-  // enough, under 1.3 m, normals spread by range noise, but a plane (as measured in replay).
+  // The strip of an urban door leaf below its window as the robot passes it 1.5 m away: as
+  // bright, spread and large as an object (replay: I 46, normal spread 0.32, 0.01 m^3), under
+  // 1.3 m, but a plane.
   Cluster door = object_like();
   door.moments.points = 3000;
-  door.volume_m3 = 0.012F;
-  door.normal_std = 0.32F;
-  door.mean_intensity = 46.0F;
   door.extent_world = Eigen::Vector3f(0.31F, 0.04F, 0.97F);
   door.thickness_ratio = 0.04F;
   door.range_m = 1.5F;
