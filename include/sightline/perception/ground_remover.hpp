@@ -45,7 +45,6 @@ class GroundRemover {
   GroundOptions options_;
   std::vector<float> raw_;
   std::vector<float> smoothed_;
-  std::vector<float> height_;          // along `up` [m]
   std::vector<std::int32_t> partner_;  // the pixel the inclination was measured against
   std::vector<float> row_d_;           // one row of x - x_partner, as x, y, z arrays
   std::vector<int> hint_;              // per column: row offset of the last partner below

@@ -65,7 +65,6 @@ GroundRemover::GroundRemover(const ProjectionOptions& projection, const GroundOp
     : options_(options),
       raw_(static_cast<std::size_t>(projection.rows) * projection.cols),
       smoothed_(raw_.size()),
-      height_(raw_.size()),
       partner_(raw_.size()),
       row_d_(3 * static_cast<std::size_t>(projection.cols)),
       hint_(static_cast<std::size_t>(projection.cols), 1),
@@ -112,9 +111,6 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
   const int max_rows = std::max(1, options_.max_baseline_rows);
   const float* xyz = image.xyz.data()->data();
   const float* range = image.range.data();
-  const float u0 = up.x();
-  const float u1 = up.y();
-  const float u2 = up.z();
   float* dx = row_d_.data();
   float* dy = dx + cols;
   float* dz = dy + cols;
@@ -129,7 +125,6 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
       const float x0 = xyz[3 * p];
       const float x1 = xyz[3 * p + 1];
       const float x2 = xyz[3 * p + 2];
-      height_[p] = x0 * u0 + (x1 * u1 + x2 * u2);
       // Squared distance to pixel q as Eigen's squaredNorm sums it (e0^2 + (e1^2 + e2^2)).
       const auto distance2 = [&](int q) {
         const float e0 = xyz[3 * q] - x0;
@@ -251,7 +246,11 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
   }
   const float* xyz = image.xyz.data()->data();
   const float* smoothed = smoothed_.data();
-  const float* height = height_.data();
+  const float u0 = up.x();
+  const float u1 = up.y();
+  const float u2 = up.z();
+  // Height along `up` where the BFS needs it (a few thousand pixels, not a stored image).
+  const auto height = [&](const float* x) { return x[0] * u0 + (x[1] * u1 + x[2] * u2); };
   const std::int32_t* partners = partner_.data();
   std::int32_t* label = labels.data();
   const int pixels = rows * cols;
@@ -266,7 +265,7 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
     const float t = std::min(a + step, cap);
     const float tan_allowed = t + t * t * t * (1.0F / 3.0F + t * t * (2.0F / 15.0F));
     const float* xp = xyz + 3 * p;
-    const float hp = height[p];
+    const float hp = height(xp);
     const auto visit = [&](int q) {
       if (label[q] != label::kNone) return;
       const float b = smoothed[q];
@@ -281,7 +280,7 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
       const float e0 = xq[0] - xp[0];
       const float e1 = xq[1] - xp[1];
       const float e2 = xq[2] - xp[2];
-      const float dh = height[q] - hp;
+      const float dh = height(xq) - hp;
       const float horizontal = std::sqrt(std::max(0.0F, e0 * e0 + (e1 * e1 + e2 * e2) - dh * dh));
       if (std::fabs(dh) > height_step + tan_allowed * horizontal) return;
       label[q] = label::kGround;
