@@ -33,5 +33,17 @@ TEST(PerceptionAllocations, ScansAndFramesAllocateNothingAfterWarmUp) {
   EXPECT_EQ(during, 0U);
 }
 
+// The figure printed at start-up is what the pipeline really holds: every byte its
+// construction allocates, within 2 % (vector bookkeeping and small tables aside).
+TEST(PerceptionAllocations, ThePrintedMemoryFigureIsWhatConstructionAllocates) {
+  const PerceptionOptions options;
+  const std::size_t before = test::allocated_bytes();
+  const FramePipeline pipeline(options);
+  const auto allocated = static_cast<double>(test::allocated_bytes() - before);
+  const auto reported = static_cast<double>(pipeline.memory_bytes());
+  EXPECT_NEAR(reported / allocated, 1.0, 0.02)
+      << "reported " << reported << " B, allocated " << allocated << " B";
+}
+
 }  // namespace
 }  // namespace sightline::perception

@@ -6,10 +6,15 @@
 
 namespace {
 std::atomic<std::size_t> g_allocations{0};
+std::atomic<std::size_t> g_bytes{0};
 }  // namespace
 
 std::size_t sightline::test::allocation_count() {
   return g_allocations.load(std::memory_order_relaxed);
+}
+
+std::size_t sightline::test::allocated_bytes() {
+  return g_bytes.load(std::memory_order_relaxed);
 }
 
 // Every replaceable form is replaced, so that counting covers them all and allocation and
@@ -17,10 +22,12 @@ std::size_t sightline::test::allocation_count() {
 namespace {
 void* counted_malloc(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
+  g_bytes.fetch_add(size, std::memory_order_relaxed);
   return std::malloc(size == 0 ? 1 : size);
 }
 void* counted_aligned(std::size_t size, std::align_val_t align) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
+  g_bytes.fetch_add(size, std::memory_order_relaxed);
   const auto a = static_cast<std::size_t>(align);
   return std::aligned_alloc(a, (size + a - 1) / a * a);
 }

@@ -9,5 +9,7 @@ namespace sightline::test {
 
 // Allocations since the program started.
 std::size_t allocation_count();
+// Bytes requested by those allocations (frees are not subtracted).
+std::size_t allocated_bytes();
 
 }  // namespace sightline::test

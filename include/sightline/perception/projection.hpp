@@ -35,6 +35,10 @@ class Projector {
   double col_step_rad() const { return col_step_rad_; }
   double elevation_of_row_rad(int row) const;
   double azimuth_of_col_rad(int col) const;  // clockwise from x
+  std::size_t memory_bytes() const {
+    return keys_.size() * sizeof(std::uint64_t) + row_of_bin_.size() * sizeof(int) +
+           row_top_sin_.size() * sizeof(float);
+  }
 
  private:
   struct Chunk;

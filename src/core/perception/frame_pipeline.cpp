@@ -97,9 +97,9 @@ void FramePipeline::run_propose() {
 std::size_t FramePipeline::memory_bytes() const {
   const std::size_t clusters = options_.label.max_clusters;
   const std::size_t pixels = image_.pixels();
-  return window_.memory_bytes() + image_.memory_bytes() +
+  return window_.memory_bytes() + image_.memory_bytes() + projector_.memory_bytes() +
          pixels * (sizeof(Eigen::Vector3f) + sizeof(std::int32_t)) +  // normals, labels
-         pixels * (3 * sizeof(float) + sizeof(std::int32_t)) +        // ground scratch + queue
+         pixels * (2 * sizeof(float) + 2 * sizeof(std::int32_t)) +    // ground scratch + queue
          pixels * (3 * sizeof(float)) +                               // smoother
          pixels * sizeof(std::int32_t) +                              // labeler component
          clusters * (2 * sizeof(Cluster) + sizeof(Proposal) + 64) +
