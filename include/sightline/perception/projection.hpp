@@ -56,7 +56,9 @@ class Projector {
   float bins_per_sin_ = 0.0F;
   std::vector<int> row_of_bin_;     // lowest row a sin(elevation) bin can hold
   std::vector<float> row_top_sin_;  // sin of each row's upper edge
+  std::size_t pixels_ = 0;
   // Per pixel: (range bits << 32 | point index), min wins; all ~0 (no point) between calls.
+  // After the pixels, a little padding that only the scatter's prefetch addresses.
   std::vector<std::uint64_t> keys_;
 };
 

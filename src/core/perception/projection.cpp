@@ -18,10 +18,16 @@ constexpr std::int32_t kOutsideElevation = kOutsideRange + 1;
 // gather's time without this); their indices are known from the keys it reads in order, so the
 // point this many pixels ahead is prefetched (32 to 256 measured: 96 to 256 equally good).
 constexpr std::size_t kPrefetchPixels = 128;
+// The scatter's keys: a firing's points land in as many rows, and the next firings in the next
+// columns of the same rows, so the key line two ahead in the row (16 keys = 128 B) is the one
+// the sweep needs soon. Measured 8 / 16 / 32: 16 best.
+constexpr int kKeyPrefetch = 16;
 }  // namespace
 
 Projector::Projector(const ProjectionOptions& options)
-    : options_(options), keys_(static_cast<std::size_t>(options.rows) * options.cols, kNoPoint) {
+    : options_(options),
+      pixels_(static_cast<std::size_t>(options.rows) * options.cols),
+      keys_(pixels_ + kKeyPrefetch, kNoPoint) {
   const double span = (options.elevation_max_deg - options.elevation_min_deg) * kDegToRad;
   row_step_rad_ = span / options.rows;
   col_step_rad_ = 2.0 * kPi / options.cols;
@@ -170,6 +176,7 @@ void Projector::scatter(const Chunk& chunk, int n, std::uint32_t first_index,
         static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(chunk.range[j])) << 32 |
         (first_index + static_cast<std::uint32_t>(j));
     std::uint64_t& slot = keys[static_cast<std::size_t>(row) * cols + chunk.col[j]];
+    __builtin_prefetch(&slot + kKeyPrefetch, 1);  // (keys_ has that much padding)
     slot = key < slot ? key : slot;
   }
   counters.projected += projected;
@@ -200,9 +207,8 @@ namespace {
 template <class Gather>
 void Projector::gather(RangeImage& image, ProjectionCounters& counters, const CloudPoint* points,
                        const Gather& point_of) {
-  unpack_keys(keys_.data(), keys_.size(), image.range.data(), image.index.data(),
-              image.filled.data());
-  const std::size_t n = keys_.size();
+  unpack_keys(keys_.data(), pixels_, image.range.data(), image.index.data(), image.filled.data());
+  const std::size_t n = pixels_;
   for (std::size_t px = 0; px < n; ++px) {
     if (px + kPrefetchPixels < n) {
       const std::uint64_t ahead = keys_[px + kPrefetchPixels];
