@@ -36,13 +36,20 @@ class MaskedGaussianSmoother {
   MaskedGaussianSmoother(const ProjectionOptions& projection, const SmoothOptions& options);
   void smooth(RangeImage& image);
   int radius() const { return radius_; }
+  std::size_t memory_bytes() const {
+    return sizeof(float) * (3 * ring_r_.size() + 3 * row_r_.size() + 3 * pad_r_.size());
+  }
 
  private:
+  void smooth_row_horizontally(RangeImage& image, int row);
+
   int radius_ = 0;
+  int ring_rows_ = 1;
   float weights_[10] = {};
-  std::vector<float> range_sum_;
-  std::vector<float> intensity_sum_;
-  std::vector<float> weight_sum_;
+  // Horizontal sums of the last 2 radius + 1 rows (row q in slot q % ring_rows_), per channel.
+  std::vector<float> ring_r_;
+  std::vector<float> ring_i_;
+  std::vector<float> ring_m_;
   std::vector<float> row_r_;  // one row of scratch per channel
   std::vector<float> row_i_;
   std::vector<float> row_m_;

@@ -69,9 +69,10 @@ namespace {
 MaskedGaussianSmoother::MaskedGaussianSmoother(const ProjectionOptions& projection,
                                                const SmoothOptions& options)
     : radius_(options.enabled ? std::clamp(options.kernel_size / 2, 0, 4) : 0),
-      range_sum_(static_cast<std::size_t>(projection.rows) * projection.cols),
-      intensity_sum_(range_sum_.size()),
-      weight_sum_(range_sum_.size()),
+      ring_rows_(2 * radius_ + 1),
+      ring_r_(static_cast<std::size_t>(ring_rows_) * projection.cols),
+      ring_i_(ring_r_.size()),
+      ring_m_(ring_r_.size()),
       row_r_(static_cast<std::size_t>(projection.cols)),
       row_i_(row_r_.size()),
       row_m_(row_r_.size()),
@@ -84,65 +85,72 @@ MaskedGaussianSmoother::MaskedGaussianSmoother(const ProjectionOptions& projecti
   }
 }
 
+// Horizontal pass of one row (columns wrap) into its ring slot: range, intensity and mask.
+// The row's intensity is zeroed where empty first (so it adds nothing), in the image itself.
+void MaskedGaussianSmoother::smooth_row_horizontally(RangeImage& image, int row) {
+  const int cols = image.cols;
+  const int r = radius_;
+  const std::size_t base = static_cast<std::size_t>(row) * cols;
+  float* mask = row_m_.data();
+  mask_empty(image.range.data() + base, static_cast<std::size_t>(cols), mask,
+             image.intensity.data() + base);
+  // Wrapped copies of the row, `r` pixels of margin each side, so the taps need no index
+  // arithmetic and the loops vectorise.
+  float* pad_r = pad_r_.data();
+  float* pad_i = pad_i_.data();
+  float* pad_m = pad_m_.data();
+  const auto wrap_copy = [&](const float* in, float* pad) {
+    std::copy(in, in + cols, pad + r);
+    std::copy(in + cols - r, in + cols, pad);
+    std::copy(in, in + r, pad + r + cols);
+  };
+  wrap_copy(image.range.data() + base, pad_r);
+  wrap_copy(image.intensity.data() + base, pad_i);
+  wrap_copy(mask, pad_m);
+  const std::size_t slot = static_cast<std::size_t>(row % ring_rows_) * cols;
+  float* __restrict out_r = ring_r_.data() + slot;
+  float* __restrict out_i = ring_i_.data() + slot;
+  float* __restrict out_m = ring_m_.data() + slot;
+  scaled(out_r, pad_r + r, weights_[0], cols);
+  scaled(out_i, pad_i + r, weights_[0], cols);
+  scaled(out_m, pad_m + r, weights_[0], cols);
+  for (int k = 1; k <= r; ++k) {
+    add_scaled_pair(out_r, pad_r + r - k, pad_r + r + k, weights_[k], cols);
+    add_scaled_pair(out_i, pad_i + r - k, pad_i + r + k, weights_[k], cols);
+    add_scaled_pair(out_m, pad_m + r - k, pad_m + r + k, weights_[k], cols);
+  }
+}
+
+// Row by row: the vertical pass of a row needs the horizontal sums of the 2r + 1 rows around
+// it, kept in a ring of that many rows (not three whole-image buffers: 2.6 MB less for the
+// caches to hold). A row's horizontal sums are made before any row above it is written: the
+// vertical pass writes range and intensity in place.
 void MaskedGaussianSmoother::smooth(RangeImage& image) {
   if (radius_ == 0) return;
   const int rows = image.rows;
   const int cols = image.cols;
   const int r = radius_;
-  // Masked inputs: range is already 0 where empty; intensity and the mask are made so.
-  float* mask = weight_sum_.data();  // reused: the mask first, then the horizontal pass output
-  mask_empty(image.range.data(), image.pixels(), mask, image.intensity.data());
-  // Horizontal pass (columns wrap) into row scratch, then back into the sum buffers. Plain
-  // weighted sums over contiguous memory: the compiler vectorises the interior.
-  float* rs = range_sum_.data();
-  float* is = intensity_sum_.data();
-  for (int row = 0; row < rows; ++row) {
-    const std::size_t base = static_cast<std::size_t>(row) * cols;
-    // Wrapped copies of the row, `r` pixels of margin each side, so the taps need no index
-    // arithmetic and the loops vectorise.
-    float* pad_r = pad_r_.data();
-    float* pad_i = pad_i_.data();
-    float* pad_m = pad_m_.data();
-    const auto wrap_copy = [&](const float* in, float* pad) {
-      std::copy(in, in + cols, pad + r);
-      std::copy(in + cols - r, in + cols, pad);
-      std::copy(in, in + r, pad + r + cols);
-    };
-    wrap_copy(image.range.data() + base, pad_r);
-    wrap_copy(image.intensity.data() + base, pad_i);
-    wrap_copy(mask + base, pad_m);
-    float* __restrict out_r = rs + base;
-    float* __restrict out_i = is + base;
-    float* __restrict out_m = row_m_.data();
-    scaled(out_r, pad_r + r, weights_[0], cols);
-    scaled(out_i, pad_i + r, weights_[0], cols);
-    scaled(out_m, pad_m + r, weights_[0], cols);
-    for (int k = 1; k <= r; ++k) {
-      add_scaled_pair(out_r, pad_r + r - k, pad_r + r + k, weights_[k], cols);
-      add_scaled_pair(out_i, pad_i + r - k, pad_i + r + k, weights_[k], cols);
-      add_scaled_pair(out_m, pad_m + r - k, pad_m + r + k, weights_[k], cols);
-    }
-    std::copy(out_m, out_m + cols, mask + base);  // the mask row is no longer needed
-  }
+  for (int q = 0; q < std::min(r, rows); ++q) smooth_row_horizontally(image, q);
   // Vertical pass (no wrap), written only where a measurement exists.
   float* __restrict acc_r = row_r_.data();
   float* __restrict acc_i = row_i_.data();
   float* __restrict acc_m = row_m_.data();
   for (int row = 0; row < rows; ++row) {
+    if (row + r < rows) smooth_row_horizontally(image, row + r);  // its slot held row - r - 1
     // The first tap initialises the sums (0 + w x is w x: every input is >= +0), no clearing.
     const int first = std::max(row - r, 0);
     const int last = std::min(row + r, rows - 1);
     for (int q = first; q <= last; ++q) {
       const float w = weights_[q < row ? row - q : q - row];
-      const std::size_t offset = static_cast<std::size_t>(q) * cols;
+      const std::size_t offset = static_cast<std::size_t>(q % ring_rows_) * cols;
       if (q == first) {
-        scaled(acc_r, rs + offset, w, cols);
-        scaled(acc_i, is + offset, w, cols);
-        scaled(acc_m, mask + offset, w, cols);
+        scaled(acc_r, ring_r_.data() + offset, w, cols);
+        scaled(acc_i, ring_i_.data() + offset, w, cols);
+        scaled(acc_m, ring_m_.data() + offset, w, cols);
       } else {
-        add_scaled(acc_r, rs + offset, w, cols);
-        add_scaled(acc_i, is + offset, w, cols);
-        add_scaled(acc_m, mask + offset, w, cols);
+        add_scaled(acc_r, ring_r_.data() + offset, w, cols);
+        add_scaled(acc_i, ring_i_.data() + offset, w, cols);
+        add_scaled(acc_m, ring_m_.data() + offset, w, cols);
       }
     }
     const std::size_t base = static_cast<std::size_t>(row) * cols;
