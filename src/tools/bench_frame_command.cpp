@@ -7,8 +7,10 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <ctime>
 #include <memory>
+#include <span>
 #include <stdexcept>
 #include <vector>
 
@@ -32,6 +34,40 @@ double thread_cpu_ms() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return ts.tv_sec * 1e3 + ts.tv_nsec * 1e-6;
+}
+
+// FNV-1a over the bytes of `values`, continuing from `hash`.
+template <class T>
+std::uint64_t fnv1a(std::span<const T> values, std::uint64_t hash) {
+  const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+  for (std::size_t i = 0; i < values.size_bytes(); ++i) hash = (hash ^ bytes[i]) * 1099511628211ULL;
+  return hash;
+}
+
+// One number for everything the stages computed in the last frame: every image (range,
+// intensity, xyz, index, filled, normals, inclination, labels) and each cluster's statistics
+// (not the filter decisions, which follow from the config). Equal digests from two builds mean
+// the same results to the bit, so a speed change can prove it changed nothing.
+std::uint64_t frame_digest(const FramePipeline& pipeline, const FrameResult& frame) {
+  const RangeImage& image = pipeline.image();
+  std::uint64_t h = 14695981039346656037ULL;
+  h = fnv1a(std::span<const float>(image.range), h);
+  h = fnv1a(std::span<const float>(image.intensity), h);
+  h = fnv1a(std::span<const Eigen::Vector3f>(image.xyz), h);
+  h = fnv1a(std::span<const std::int32_t>(image.index), h);
+  h = fnv1a(std::span<const std::uint8_t>(image.filled), h);
+  h = fnv1a(std::span<const Eigen::Vector3f>(pipeline.normals()), h);
+  h = fnv1a(std::span<const float>(pipeline.ground().inclination()), h);
+  h = fnv1a(std::span<const std::int32_t>(pipeline.labels()), h);
+  for (const Cluster& c : frame.clusters) {
+    const float stats[] = {
+        c.center_lidar.x(), c.center_lidar.y(), c.center_lidar.z(),
+        c.extent_world.x(), c.extent_world.y(), c.extent_world.z(),
+        c.volume_m3,        c.mean_intensity,   c.normal_std,
+        c.range_m,          c.thickness_ratio,  static_cast<float>(c.moments.points)};
+    h = fnv1a(std::span<const float>(stats), h);
+  }
+  return h;
 }
 
 double median(std::vector<double> v) {
@@ -62,6 +98,7 @@ void run_bench_frame(const BenchFrameArgs& args) {
   total_ms.reserve(static_cast<std::size_t>(args.frames));
   std::size_t proposals = 0;
   std::size_t clusters = 0;
+  std::uint64_t digest = 0;
   for (int f = 0; f < args.frames; ++f) {
     double total = 0.0;
     double total_cpu = 0.0;
@@ -82,6 +119,7 @@ void run_bench_frame(const BenchFrameArgs& args) {
     total_cpu_ms.push_back(total_cpu);
     proposals += frame.proposals.size();
     clusters += frame.clusters.size();
+    if (f + 1 == args.frames) digest = frame_digest(*pipeline, frame);
   }
   fmt::print("window:       {} scans, {} points, image {}x{}, noise {:.3f} m, seed {}\n",
              pipeline->window().scans(), pipeline->window().points(), options.projection.rows,
@@ -95,6 +133,7 @@ void run_bench_frame(const BenchFrameArgs& args) {
                median(stage_cpu_ms[s]));
   }
   fmt::print("  {:<12}{:12.3f}{:12.3f}\n", "total", median(total_ms), median(total_cpu_ms));
+  fmt::print("digest:       {:016x} (every stage output of the last frame)\n", digest);
 }
 
 }  // namespace

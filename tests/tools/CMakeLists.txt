@@ -8,3 +8,6 @@ foreach(capture velodyne_vlp16 velodyne_example)
            COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/reference_decoder_check.py
                    $<TARGET_FILE:sightline> ${SIGHTLINE_REAL_DATA_DIR}/${capture}.pcap)
 endforeach()
+
+sightline_test(bench_frame_cli_test SOURCES bench_frame_cli_test.cpp)
+add_dependencies(bench_frame_cli_test sightline)
