@@ -237,6 +237,13 @@ TEST_F(SightlinedPtz, HeadUnpluggedMidRunIsReportedAndReconnected) {
     }
     return false;
   };
+  const auto status_seen = [&](const std::string& want) {
+    std::lock_guard lock(mutex);
+    for (const std::string& s : statuses) {
+      if (s.find(want) != std::string::npos) return true;
+    }
+    return false;
+  };
   const auto proposals_now = [&] { return read_lines(dir_ / "out" / "proposals.jsonl").size(); };
   const auto frames_now = [&] { return read_lines(dir_ / "out" / "frames.jsonl").size(); };
   const std::string log = (dir_ / "sightlined.log").string();
@@ -252,7 +259,12 @@ TEST_F(SightlinedPtz, HeadUnpluggedMidRunIsReportedAndReconnected) {
   sim.vanish();  // the USB adapter is pulled
   const std::size_t frames_at_unplug = frames_now();
   const bool went_down = wait_for_metric("sightline.ptz.available:0|g|#state:unavailable", 10000);
-  std::this_thread::sleep_for(milliseconds(1500));  // stays away a while
+  // Stays away a while: at least 1.5 s, and until a STATUS= (sent every 2 s, so it can miss a
+  // shorter absence) has reported it.
+  std::this_thread::sleep_for(milliseconds(1500));
+  for (int waited = 0; waited < 10000 && !status_seen("PTZ unavailable"); waited += 50) {
+    std::this_thread::sleep_for(milliseconds(50));
+  }
   const std::size_t frames_while_away = frames_now();
   const bool reappeared = sim.reappear(error);
   const bool up_again = wait_for_metric("sightline.ptz.available:1|g|#state:idle", 15000) ||
