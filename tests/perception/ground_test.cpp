@@ -19,8 +19,8 @@ struct GroundShares {
   double other = 0.0;  // share of non-floor pixels labelled ground
 };
 
-GroundShares run_ground(const test::Scene& scene, const Eigen::Vector3f& up) {
-  const ProjectionOptions o;
+GroundShares run_ground(const test::Scene& scene, const Eigen::Vector3f& up,
+                        const ProjectionOptions& o = {}) {
   std::vector<int> truth;
   const Cloud cloud = test::cast(scene, o, truth);
   RangeImage image(o);
@@ -58,6 +58,19 @@ TEST(GroundRemoval, LevelFloorIsGroundAndWallsAndBoxesAreNot) {
       run_ground(corridor(Eigen::Vector3d::UnitZ(), 0.0), Eigen::Vector3f::UnitZ());
   EXPECT_GE(s.floor, 0.97);
   EXPECT_LE(s.other, 0.02);
+}
+
+TEST(GroundRemoval, ImageWidthsThatAreNotWholeStripsOfColumns) {
+  // The partner search runs on strips of kStripColumns columns; the last strip of these widths
+  // is partly padding, which must neither be searched nor change the real columns.
+  for (const int cols : {1000, 1203, 7 * GroundRemover::kStripColumns + 1}) {
+    ProjectionOptions o;
+    o.cols = cols;
+    const GroundShares s =
+        run_ground(corridor(Eigen::Vector3d::UnitZ(), 0.0), Eigen::Vector3f::UnitZ(), o);
+    EXPECT_GE(s.floor, 0.97) << cols << " columns";
+    EXPECT_LE(s.other, 0.02) << cols << " columns";
+  }
 }
 
 TEST(GroundRemoval, ASlopedFloorIsGround) {

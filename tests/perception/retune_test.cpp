@@ -103,6 +103,7 @@ TEST(PerceptionRetune, WhatSizesABufferIsKept) {
   fresh.poses.capacity = 16;
   fresh.smooth.kernel_size = 3;
   fresh.ground.savitzky_golay_window = 7;
+  fresh.ground.max_baseline_rows = 30;
   fresh.label.max_clusters = 16;
   fresh.proposals.max_remembered = 16;
   fresh.label.beta_min_deg = 30.0;
@@ -115,6 +116,7 @@ TEST(PerceptionRetune, WhatSizesABufferIsKept) {
   EXPECT_EQ(merged.poses.capacity, 4096U);
   EXPECT_EQ(merged.smooth.kernel_size, 5);
   EXPECT_EQ(merged.ground.savitzky_golay_window, 5);
+  EXPECT_EQ(merged.ground.max_baseline_rows, 12);
   EXPECT_EQ(merged.label.max_clusters, 2048U);
   EXPECT_EQ(merged.proposals.max_remembered, 8192U);
   EXPECT_EQ(merged.label.beta_min_deg, 30.0);  // tunables do change

@@ -15,6 +15,7 @@
 //   (the foot of a wall bends up a few degrees per row, never 2 cm over 15 cm at once).
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -26,6 +27,8 @@ namespace sightline::perception {
 
 class GroundRemover {
  public:
+  static constexpr int kMaxBaselineRows = 64;
+  static constexpr int kStripColumns = 16;  // the partner search's vector width
   GroundRemover(const ProjectionOptions& projection, const GroundOptions& options);
   // New thresholds; savitzky_golay_window must be the constructor's (its kernel is precomputed).
   void retune(const GroundOptions& options) { options_ = options; }
@@ -37,18 +40,32 @@ class GroundRemover {
 
   // Smoothed inclination per pixel [rad], NaN where undefined (valid after remove()).
   const std::vector<float>& inclination() const { return smoothed_; }
+  std::size_t memory_bytes() const {
+    return (raw_.size() + smoothed_.size() + row_d_.size() + planes_.size()) * sizeof(float) +
+           (partner_.size() + offset_.size() + queue_.size()) * sizeof(std::int32_t);
+  }
 
  private:
   void compute_inclination(const RangeImage& image, const Eigen::Vector3f& up);
   void smooth_columns(int rows, int cols);
+  // (the config allows 1 to kMaxBaselineRows)
+  int max_baseline_rows() const {
+    return std::clamp(options_.max_baseline_rows, 1, kMaxBaselineRows);
+  }
+  static int strip_stride(int cols) {
+    return (cols + kStripColumns - 1) / kStripColumns * kStripColumns;
+  }
 
   GroundOptions options_;
   std::vector<float> raw_;
   std::vector<float> smoothed_;
   std::vector<std::int32_t> partner_;  // the pixel the inclination was measured against
   std::vector<float> row_d_;           // one row of x - x_partner, as x, y, z arrays
-  std::vector<int> hint_;              // per column: row offset of the last partner below
-  std::vector<std::int32_t> queue_;    // the BFS queue, one slot per pixel
+  // The partner search, one row at a time in strips of kStripColumns: per column the row offset of
+  // its partner (0: none below); the last max_baseline_rows + 1 rows as x, y, z and range arrays.
+  std::vector<std::int32_t> offset_;
+  std::vector<float> planes_;
+  std::vector<std::int32_t> queue_;  // the BFS queue, one slot per pixel
   float coefficients_[9] = {};
   int half_window_ = 0;
 };

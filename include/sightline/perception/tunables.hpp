@@ -4,7 +4,8 @@
 // I_n, segmentation mode, filter bounds, merging, the uniqueness radius). What sizes a buffer
 // or a precomputed table stays as built: the pose buffer, window_scans, max_points_per_scan,
 // the whole projection (image geometry), smoothing (kernel and padding), the Savitzky-Golay
-// window, max_clusters and max_remembered. This is the one place that decides it.
+// window, max_baseline_rows (the ground search's row ring), max_clusters and max_remembered.
+// This is the one place that decides it.
 
 #include "sightline/perception/perception_options.hpp"
 

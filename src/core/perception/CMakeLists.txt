@@ -8,6 +8,7 @@ sightline_library(sightline_perception
     projection.cpp
     row_filler.cpp
     masked_gaussian_smoother.cpp
+    xyz_planes.cpp
     normal_estimator.cpp
     ground_remover.cpp
     image_labeler.cpp

@@ -99,8 +99,8 @@ std::size_t FramePipeline::memory_bytes() const {
   const std::size_t pixels = image_.pixels();
   return window_.memory_bytes() + image_.memory_bytes() + projector_.memory_bytes() +
          pixels * (sizeof(Eigen::Vector3f) + sizeof(std::int32_t)) +  // normals, labels
-         pixels * (2 * sizeof(float) + 2 * sizeof(std::int32_t)) +    // ground scratch + queue
-         smoother_.memory_bytes() + pixels * sizeof(std::int32_t) +   // labeler component
+         ground_.memory_bytes() + smoother_.memory_bytes() +
+         pixels * sizeof(std::int32_t) +  // labeler component
          clusters * (2 * sizeof(Cluster) + sizeof(Proposal) + 64) +
          options_.proposals.max_remembered * sizeof(Eigen::Vector3f);
 }

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "sightline/perception/fast_math.hpp"
+#include "sightline/perception/xyz_planes.hpp"
 
 namespace sightline::perception {
 namespace {
@@ -66,8 +68,10 @@ GroundRemover::GroundRemover(const ProjectionOptions& projection, const GroundOp
       raw_(static_cast<std::size_t>(projection.rows) * projection.cols),
       smoothed_(raw_.size()),
       partner_(raw_.size()),
-      row_d_(3 * static_cast<std::size_t>(projection.cols)),
-      hint_(static_cast<std::size_t>(projection.cols), 1),
+      row_d_(3 * static_cast<std::size_t>(strip_stride(projection.cols))),
+      offset_(static_cast<std::size_t>(strip_stride(projection.cols))),
+      planes_(4 * static_cast<std::size_t>(max_baseline_rows() + 1) *
+              strip_stride(projection.cols)),
       queue_(raw_.size()) {
   savitzky_golay(options.savitzky_golay_window, coefficients_, half_window_);
 }
@@ -102,92 +106,138 @@ namespace {
   for (std::size_t p = 0; p < n; ++p) labels[p] = range[p] > 0.0F ? label::kNone : label::kEmpty;
 }
 
+// The partner search works on strips of kLanes columns held in vector registers (GCC vector
+// extensions: AVX-512, AVX2 or SSE2 by clone, NEON on aarch64, so no intrinsics). A strip walks
+// down the rows until all its pixels are done; contiguous rows, no gather, no branch per pixel.
+constexpr int kLanes = GroundRemover::kStripColumns;
+using FloatLanes = float __attribute__((vector_size(kLanes * sizeof(float))));
+using IntLanes = std::int32_t __attribute__((vector_size(kLanes * sizeof(std::int32_t))));
+
+// These helpers are internal to this file and inlined, and the kernel below is called with
+// pointers only, so the warning that passing a 64-byte
+// vector by value has a different ABI with and without AVX-512 concerns no real call.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wpsabi"
+inline FloatLanes load_lanes(const float* p) {
+  FloatLanes v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+template <class Lanes, class T>
+inline void store_lanes(const Lanes& v, T* p) {
+  std::memcpy(p, &v, sizeof v);
+}
+
+inline bool any_lane(IntLanes m) {
+  m |= __builtin_shuffle(m, IntLanes{8, 9, 10, 11, 12, 13, 14, 15, 0, 0, 0, 0, 0, 0, 0, 0});
+  m |= __builtin_shuffle(m, IntLanes{4, 5, 6, 7, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+  m |= __builtin_shuffle(m, IntLanes{2, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+  m |= __builtin_shuffle(m, IntLanes{1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+  return m[0] != 0;
+}
+
+// For every pixel of a row (its x, y, z and range planes `stride` apart in `row`), the nearest
+// valid pixel below at least the baseline away, else the farthest valid one within `reach` rows:
+// offset[i] its row offset (0: none), d its x - x_below. below[k - 1] is the row k below, in the
+// same layout. The distance is summed as Eigen's squaredNorm sums it (d0^2 + (d1^2 + d2^2)).
+// Returns whether some valid pixel found none.
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES bool search_partners(
+    const float* __restrict row, const float* const* __restrict below, int reach, int stride,
+    float min_base2, std::int32_t* __restrict offset, float* __restrict dx, float* __restrict dy,
+    float* __restrict dz) {
+  const FloatLanes zero = {};
+  const FloatLanes base2 = zero + min_base2;
+  IntLanes unmatched = {};
+  for (int s = 0; s < stride; s += kLanes) {
+    const FloatLanes x = load_lanes(row + s);
+    const FloatLanes y = load_lanes(row + stride + s);
+    const FloatLanes z = load_lanes(row + 2 * stride + s);
+    const IntLanes valid = load_lanes(row + 3 * stride + s) > zero;
+    IntLanes pending = valid;  // -1 lanes: still looking
+    IntLanes found = {};
+    FloatLanes ex = zero;
+    FloatLanes ey = zero;
+    FloatLanes ez = zero;
+    for (int k = 1; k <= reach && any_lane(pending); ++k) {
+      const float* b = below[k - 1];
+      const FloatLanes e0 = x - load_lanes(b + s);
+      const FloatLanes e1 = y - load_lanes(b + stride + s);
+      const FloatLanes e2 = z - load_lanes(b + 2 * stride + s);
+      const IntLanes take = pending & (load_lanes(b + 3 * stride + s) > zero);
+      ex = take ? e0 : ex;
+      ey = take ? e1 : ey;
+      ez = take ? e2 : ez;
+      found = take ? IntLanes{} + k : found;
+      const IntLanes far = e0 * e0 + (e1 * e1 + e2 * e2) >= base2;
+      pending &= ~(take & far);
+    }
+    unmatched |= valid & (found == IntLanes{});
+    store_lanes(found, offset + s);
+    store_lanes(ex, dx + s);
+    store_lanes(ey, dy + s);
+    store_lanes(ez, dz + s);
+  }
+  return any_lane(unmatched);
+}
+#pragma GCC diagnostic pop
+
+// partner[i] = the pixel `offset[i]` rows below pixel first + i, or -1 (vectorised).
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void partner_row(const std::int32_t* __restrict offset,
+                                                           int first, int cols,
+                                                           std::int32_t* __restrict partner) {
+  for (int i = 0; i < cols; ++i) partner[i] = offset[i] > 0 ? first + i - offset[i] * cols : -1;
+}
+
 }  // namespace
 
 void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Vector3f& up) {
   const int rows = image.rows;
   const int cols = image.cols;
   const float min_base2 = static_cast<float>(options_.min_baseline_m * options_.min_baseline_m);
-  const int max_rows = std::max(1, options_.max_baseline_rows);
+  const int max_rows = max_baseline_rows();
+  const int ring_rows = max_rows + 1;
+  const int stride = strip_stride(cols);
   const float* xyz = image.xyz.data()->data();
   const float* range = image.range.data();
   float* dx = row_d_.data();
-  float* dy = dx + cols;
-  float* dz = dy + cols;
-  std::fill(hint_.begin(), hint_.end(), 1);
+  float* dy = dx + stride;
+  float* dz = dy + stride;
+  std::int32_t* offset = offset_.data();
+  // The last max_rows + 1 rows as x, y, z and range planes (padding to whole strips: zero range).
+  const auto slot = [&](int row) {
+    return planes_.data() + static_cast<std::size_t>(row % ring_rows) * 4 * stride;
+  };
+  const float* below[kMaxBaselineRows];
   for (int row = 0; row < rows; ++row) {
-    for (int col = 0; col < cols; ++col) {
-      const int p = row * cols + col;
-      if (!(range[p] > 0.0F)) {
-        partner_[p] = -1;
-        continue;
-      }
-      const float x0 = xyz[3 * p];
-      const float x1 = xyz[3 * p + 1];
-      const float x2 = xyz[3 * p + 2];
-      // Squared distance to pixel q as Eigen's squaredNorm sums it (e0^2 + (e1^2 + e2^2)).
-      const auto distance2 = [&](int q) {
-        const float e0 = xyz[3 * q] - x0;
-        const float e1 = xyz[3 * q + 1] - x1;
-        const float e2 = xyz[3 * q + 2] - x2;
-        return e0 * e0 + (e1 * e1 + e2 * e2);
-      };
-      const auto valid = [&](int q) { return range[q] > 0.0F; };
-      // The nearest pixel below at least the baseline away; else the farthest one found; for
-      // the lowest rows (nothing below) the same search upwards. The row offset found for the
-      // previous row of this column is the first guess (it changes slowly up a column), so a
-      // pixel costs two or three distance tests instead of up to max_baseline_rows.
-      int partner = -1;
-      int below = 0;  // rows from the partner up to this pixel, when the partner is below
-      const auto far_enough = [&](int k) {
-        const int q = p - k * cols;
-        return valid(q) && distance2(q) >= min_base2;
-      };
-      const int guess = std::min(hint_[col], row);
-      if (row >= 1 && far_enough(1)) {
-        partner = p - cols;  // the adjacent row already is (a depth jump, or sparse rows)
-        below = 1;
-      } else if (guess >= 1 && far_enough(guess)) {
-        int k = guess;
-        while (k > 2 && far_enough(k - 1)) --k;  // (not to 1: far_enough(1) failed above)
-        partner = p - k * cols;
-        below = k;
-      } else if (guess >= 1) {
-        // Too short (or empty) at the guess: continue further down from there.
-        int fallback = valid(p - guess * cols) ? guess : 0;  // as rows below, 0 = none
-        for (int k = guess + 1; k <= max_rows && row - k >= 0; ++k) {
-          const int q = p - k * cols;
-          if (!valid(q)) continue;
-          fallback = k;
-          if (distance2(q) >= min_base2) break;
-        }
-        if (fallback == 0) {  // nothing at or beyond the guess: the nearer rows
-          for (int k = guess - 1; k >= 1 && fallback == 0; --k) {
-            if (valid(p - k * cols)) fallback = k;
-          }
-        }
-        if (fallback > 0) {
-          partner = p - fallback * cols;
-          below = fallback;
-        }
-      }
-      if (partner < 0) {  // the lowest rows: nothing below, measure against the rows above
-        for (int k = 1; k <= max_rows && row + k < rows; ++k) {
-          const int q = p + k * cols;
-          if (!valid(q)) continue;
-          partner = q;
-          if (distance2(q) >= min_base2) break;
-        }
-      }
-      if (below > 0) hint_[col] = below;
-      partner_[p] = partner;  // (dx, dy, dz of a pixel without partner are ignored)
-      if (partner < 0) continue;
-      dx[col] = x0 - xyz[3 * partner];
-      dy[col] = x1 - xyz[3 * partner + 1];
-      dz[col] = x2 - xyz[3 * partner + 2];
-    }
     const std::size_t base = static_cast<std::size_t>(row) * cols;
-    inclination_row(dx, dy, dz, partner_.data() + base, cols, up.data(), raw_.data() + base);
+    float* planes = slot(row);
+    deinterleave_xyz(xyz + 3 * base, cols, planes, planes + stride, planes + 2 * stride);
+    std::copy(range + base, range + base + cols, planes + 3 * stride);
+    const int reach = std::min(max_rows, row);
+    for (int k = 1; k <= reach; ++k) below[k - 1] = slot(row - k);
+    std::int32_t* partner = partner_.data() + base;
+    const bool unmatched =
+        search_partners(planes, below, reach, stride, min_base2, offset, dx, dy, dz);
+    partner_row(offset, static_cast<int>(base), cols, partner);
+    for (int col = 0; unmatched && col < cols; ++col) {
+      if (offset[col] > 0 || !(range[base + col] > 0.0F)) continue;
+      // The lowest rows (nothing valid below within reach): measure against the rows above,
+      // the nearest at least the baseline away, else the farthest valid one.
+      const int p = static_cast<int>(base) + col;
+      const float* x = xyz + 3 * static_cast<std::size_t>(p);
+      for (int k = 1; k <= max_rows && row + k < rows; ++k) {
+        const int q = p + k * cols;
+        if (!(range[q] > 0.0F)) continue;
+        const float* xq = xyz + 3 * static_cast<std::size_t>(q);
+        partner[col] = q;
+        dx[col] = x[0] - xq[0];
+        dy[col] = x[1] - xq[1];
+        dz[col] = x[2] - xq[2];
+        if (dx[col] * dx[col] + (dy[col] * dy[col] + dz[col] * dz[col]) >= min_base2) break;
+      }
+    }
+    inclination_row(dx, dy, dz, partner, cols, up.data(), raw_.data() + base);
   }
 }
 

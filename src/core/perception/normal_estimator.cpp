@@ -4,24 +4,14 @@
 
 #include "sightline/perception/fast_math.hpp"
 #include "sightline/perception/image_filters.hpp"
+#include "sightline/perception/xyz_planes.hpp"
 
 namespace sightline::perception {
 namespace {
 
-// One row of xyz (3 floats a pixel) as three arrays: the row kernel below then loads whole
-// vectors. x86-64's baseline SSE2 cannot vectorise the 3-float stride itself; the AVX2 and
-// AVX-512 clones of these two copies can (2.8 M instructions a frame fewer).
-[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void deinterleave(const float* __restrict xyz, int n,
-                                                            float* __restrict x,
-                                                            float* __restrict y,
-                                                            float* __restrict z) {
-  for (int i = 0; i < n; ++i) {
-    x[i] = xyz[3 * i];
-    y[i] = xyz[3 * i + 1];
-    z[i] = xyz[3 * i + 2];
-  }
-}
-
+// One row of normals from three arrays back to 3 floats a pixel. x86-64's baseline SSE2 cannot
+// vectorise the 3-float stride; the AVX2 and AVX-512 clones of this copy and of
+// deinterleave_xyz can (2.8 M instructions a frame fewer).
 [[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void interleave(const float* __restrict x,
                                                           const float* __restrict y,
                                                           const float* __restrict z, int first,
@@ -107,7 +97,7 @@ void NormalEstimator::estimate(const RangeImage& image,
   float* ny = nx + n;
   float* nz = ny + n;
   const auto load = [&](int row) {
-    deinterleave(xyz + 3 * n * row, cols, slot(row, 0), slot(row, 1), slot(row, 2));
+    deinterleave_xyz(xyz + 3 * n * row, cols, slot(row, 0), slot(row, 1), slot(row, 2));
   };
   if (rows >= 3 && cols >= 3) {
     load(0);

@@ -12,6 +12,7 @@ PerceptionOptions with_tunables(const PerceptionOptions& running, const Percepti
   o.projection = running.projection;
   o.smooth = running.smooth;
   o.ground.savitzky_golay_window = running.ground.savitzky_golay_window;
+  o.ground.max_baseline_rows = running.ground.max_baseline_rows;  // sizes its row ring
   o.label.max_clusters = running.label.max_clusters;
   o.proposals.max_remembered = running.proposals.max_remembered;
   return o;
