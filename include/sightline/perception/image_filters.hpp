@@ -73,10 +73,8 @@ class NormalEstimator {
 
   NormalOptions options_;
   // Row scratch of estimate() (a const call that allocates nothing): xyz of three image rows
-  // and of the output row as separate x, y, z arrays, and per column whether the pixel needs
-  // the per-pixel path.
+  // and of the output row as separate x, y, z arrays.
   mutable std::vector<float> rows_xyz_;
-  mutable std::vector<std::uint8_t> rest_;
 };
 
 }  // namespace sightline::perception

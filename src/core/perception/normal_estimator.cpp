@@ -1,6 +1,5 @@
 #include <Eigen/Geometry>
 #include <cmath>
-#include <cstring>
 
 #include "sightline/perception/fast_math.hpp"
 #include "sightline/perception/image_filters.hpp"
@@ -23,61 +22,104 @@ namespace {
   }
 }
 
-// The common case over the interior of one row: a valid pixel whose four neighbours (right, up,
-// left, down) are all usable gets (right - left) x (up - down), turned toward the sensor and
-// normalised. Straight-line code with selects over whole rows (which GCC vectorises), with the
-// same operations in the same order as estimate_pixel, so the same bits. Any other valid pixel
-// gets zero and a mark in `rest`, for estimate_pixel.
+// Every pixel of one row's interior (not the wrapping columns): straight-line code with selects
+// over whole rows (which GCC vectorises), the same operations in the same order as
+// estimate_pixel, so the same bits. With all four neighbours (right, up, left, down) usable, one
+// product (right - left) x (up - down); else the sum of the products of the usable consecutive
+// pairs; each turned toward the sensor, then normalised (zero without any usable pair).
 struct RowView {
   const float* x;
   const float* y;
   const float* z;
   const float* range;
 };
-[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void full_neighbourhood_row(
-    RowView centre, RowView up, RowView down, float max_jump, int cols, float* __restrict nx,
-    float* __restrict ny, float* __restrict nz, std::uint8_t* __restrict rest) {
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void normals_row(RowView centre, RowView up, RowView down,
+                                                           float max_jump, int cols,
+                                                           float* __restrict nx,
+                                                           float* __restrict ny,
+                                                           float* __restrict nz) {
   // (Only the outputs need restrict: the inputs are read-only, so they may alias each other.)
   for (int i = 1; i + 1 < cols; ++i) {
     const float r = centre.range[i];
     const float limit = max_jump * r;
-    const bool ok = (centre.range[i + 1] > 0.0F) & (std::fabs(centre.range[i + 1] - r) <= limit) &
-                    (up.range[i] > 0.0F) & (std::fabs(up.range[i] - r) <= limit) &
-                    (centre.range[i - 1] > 0.0F) & (std::fabs(centre.range[i - 1] - r) <= limit) &
-                    (down.range[i] > 0.0F) & (std::fabs(down.range[i] - r) <= limit);
     const float cx = centre.x[i];
     const float cy = centre.y[i];
     const float cz = centre.z[i];
-    // d_right - d_left and d_up - d_down, each d = neighbour - centre.
-    const float ax = (centre.x[i + 1] - cx) - (centre.x[i - 1] - cx);
-    const float ay = (centre.y[i + 1] - cy) - (centre.y[i - 1] - cy);
-    const float az = (centre.z[i + 1] - cz) - (centre.z[i - 1] - cz);
-    const float bx = (up.x[i] - cx) - (down.x[i] - cx);
-    const float by = (up.y[i] - cy) - (down.y[i] - cy);
-    const float bz = (up.z[i] - cz) - (down.z[i] - cz);
-    float sx = ay * bz - az * by;
-    float sy = az * bx - ax * bz;
-    float sz = ax * by - ay * bx;
-    const bool flip = sx * cx + (sy * cy + sz * cz) > 0.0F;
-    sx = flip ? -sx : sx;
-    sy = flip ? -sy : sy;
-    sz = flip ? -sz : sz;
+    // Neighbour k (0 right, 1 up, 2 left, 3 down): usable, and d = neighbour - centre. An unusable
+    // neighbour's d is never used (its products are not selected), so it is not zeroed: zeroing
+    // it by a select per coordinate stops GCC from vectorising the loop. Written out: with arrays
+    // and loops GCC keeps branches. (0/1 integers and &: a bool && makes branches.)
+    const auto usable = [&](float q) {
+      return (q > 0.0F ? 1 : 0) & (std::fabs(q - r) <= limit ? 1 : 0);
+    };
+    const int ok0 = usable(centre.range[i + 1]);
+    const int ok1 = usable(up.range[i]);
+    const int ok2 = usable(centre.range[i - 1]);
+    const int ok3 = usable(down.range[i]);
+    const float dx0 = centre.x[i + 1] - cx;
+    const float dy0 = centre.y[i + 1] - cy;
+    const float dz0 = centre.z[i + 1] - cz;
+    const float dx1 = up.x[i] - cx;
+    const float dy1 = up.y[i] - cy;
+    const float dz1 = up.z[i] - cz;
+    const float dx2 = centre.x[i - 1] - cx;
+    const float dy2 = centre.y[i - 1] - cy;
+    const float dz2 = centre.z[i - 1] - cz;
+    const float dx3 = down.x[i] - cx;
+    const float dy3 = down.y[i] - cy;
+    const float dz3 = down.z[i] - cz;
+    // All four: (d_right - d_left) x (d_up - d_down), turned toward the sensor.
+    const float ax = dx0 - dx2;
+    const float ay = dy0 - dy2;
+    const float az = dz0 - dz2;
+    const float bx = dx1 - dx3;
+    const float by = dy1 - dy3;
+    const float bz = dz1 - dz3;
+    float fx = ay * bz - az * by;
+    float fy = az * bx - ax * bz;
+    float fz = ax * by - ay * bx;
+    const int flip = fx * cx + (fy * cy + fz * cz) > 0.0F ? 1 : 0;
+    fx = flip ? -fx : fx;
+    fy = flip ? -fy : fy;
+    fz = flip ? -fz : fz;
+    // Otherwise: the sum over the usable pairs (k, k + 1), each product turned on its own.
+    float px = 0.0F;
+    float py = 0.0F;
+    float pz = 0.0F;
+    const auto add_pair = [&](int pair, float ux, float uy, float uz, float vx, float vy,
+                              float vz) {
+      float mx = uy * vz - uz * vy;
+      float my = uz * vx - ux * vz;
+      float mz = ux * vy - uy * vx;
+      const int turn = mx * cx + (my * cy + mz * cz) > 0.0F ? 1 : 0;
+      mx = turn ? -mx : mx;
+      my = turn ? -my : my;
+      mz = turn ? -mz : mz;
+      px = pair ? px + mx : px;
+      py = pair ? py + my : py;
+      pz = pair ? pz + mz : pz;
+    };
+    add_pair(ok0 & ok1, dx0, dy0, dz0, dx1, dy1, dz1);
+    add_pair(ok1 & ok2, dx1, dy1, dz1, dx2, dy2, dz2);
+    add_pair(ok2 & ok3, dx2, dy2, dz2, dx3, dy3, dz3);
+    add_pair(ok3 & ok0, dx3, dy3, dz3, dx0, dy0, dz0);
+    const int all = ok0 & ok1 & ok2 & ok3;
+    const float sx = all ? fx : px;
+    const float sy = all ? fy : py;
+    const float sz = all ? fz : pz;
     const float len = std::sqrt(sx * sx + (sy * sy + sz * sz));
-    const bool use = ok & (r > 0.0F) & (len > 0.0F);
+    const int use = (r > 0.0F ? 1 : 0) & (len > 0.0F ? 1 : 0);
     const float safe = len > 0.0F ? len : 1.0F;
     nx[i] = use ? sx / safe : 0.0F;
     ny[i] = use ? sy / safe : 0.0F;
     nz[i] = use ? sz / safe : 0.0F;
-    rest[i] = (r > 0.0F) & !ok;
   }
 }
 
 }  // namespace
 
 NormalEstimator::NormalEstimator(const ProjectionOptions& projection, const NormalOptions& options)
-    : options_(options),
-      rows_xyz_(static_cast<std::size_t>(projection.cols) * 12),
-      rest_(static_cast<std::size_t>(projection.cols), 0) {}
+    : options_(options), rows_xyz_(static_cast<std::size_t>(projection.cols) * 12) {}
 
 void NormalEstimator::estimate(const RangeImage& image,
                                std::vector<Eigen::Vector3f>& normals) const {
@@ -112,22 +154,10 @@ void NormalEstimator::estimate(const RangeImage& image,
     const auto view = [&](int r) {
       return RowView{slot(r, 0), slot(r, 1), slot(r, 2), range + n * r};
     };
-    full_neighbourhood_row(view(row), view(row + 1), view(row - 1), max_jump, cols, nx, ny, nz,
-                           rest_.data());
+    normals_row(view(row), view(row + 1), view(row - 1), max_jump, cols, nx, ny, nz);
     interleave(nx, ny, nz, 1, cols - 1, out + 3 * n * row);
     estimate_pixel(image, row, 0, normals);  // the wrapping columns
     estimate_pixel(image, row, cols - 1, normals);
-    // Most of a row needs nothing more: skip eight zero marks at a time.
-    for (int col = 1; col + 1 < cols;) {
-      std::uint64_t eight = 0;
-      if (col + 8 < cols) std::memcpy(&eight, rest_.data() + col, sizeof eight);
-      if (col + 8 < cols && eight == 0) {
-        col += 8;
-        continue;
-      }
-      if (rest_[col]) estimate_pixel(image, row, col, normals);
-      ++col;
-    }
   }
 }
 
