@@ -68,33 +68,32 @@ struct RowView {
     const float dx3 = down.x[i] - cx;
     const float dy3 = down.y[i] - cy;
     const float dz3 = down.z[i] - cz;
-    // All four: (d_right - d_left) x (d_up - d_down), turned toward the sensor.
-    const float ax = dx0 - dx2;
-    const float ay = dy0 - dy2;
-    const float az = dz0 - dz2;
-    const float bx = dx1 - dx3;
-    const float by = dy1 - dy3;
-    const float bz = dz1 - dz3;
-    float fx = ay * bz - az * by;
-    float fy = az * bx - ax * bz;
-    float fz = ax * by - ay * bx;
-    const int flip = fx * cx + (fy * cy + fz * cz) > 0.0F ? 1 : 0;
-    fx = flip ? -fx : fx;
-    fy = flip ? -fy : fy;
-    fz = flip ? -fz : fz;
+    // u x v turned toward the sensor (away from the centre's ray).
+    const auto turned_cross = [&](float ux, float uy, float uz, float vx, float vy, float vz,
+                                  float& mx, float& my, float& mz) {
+      mx = uy * vz - uz * vy;
+      my = uz * vx - ux * vz;
+      mz = ux * vy - uy * vx;
+      const int turn = mx * cx + (my * cy + mz * cz) > 0.0F ? 1 : 0;
+      mx = turn ? -mx : mx;
+      my = turn ? -my : my;
+      mz = turn ? -mz : mz;
+    };
+    // All four: (d_right - d_left) x (d_up - d_down).
+    float fx;
+    float fy;
+    float fz;
+    turned_cross(dx0 - dx2, dy0 - dy2, dz0 - dz2, dx1 - dx3, dy1 - dy3, dz1 - dz3, fx, fy, fz);
     // Otherwise: the sum over the usable pairs (k, k + 1), each product turned on its own.
     float px = 0.0F;
     float py = 0.0F;
     float pz = 0.0F;
     const auto add_pair = [&](int pair, float ux, float uy, float uz, float vx, float vy,
                               float vz) {
-      float mx = uy * vz - uz * vy;
-      float my = uz * vx - ux * vz;
-      float mz = ux * vy - uy * vx;
-      const int turn = mx * cx + (my * cy + mz * cz) > 0.0F ? 1 : 0;
-      mx = turn ? -mx : mx;
-      my = turn ? -my : my;
-      mz = turn ? -mz : mz;
+      float mx;
+      float my;
+      float mz;
+      turned_cross(ux, uy, uz, vx, vy, vz, mx, my, mz);
       px = pair ? px + mx : px;
       py = pair ? py + my : py;
       pz = pair ? pz + mz : pz;
