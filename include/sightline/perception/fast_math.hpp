@@ -13,8 +13,10 @@
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && \
     !defined(__SANITIZE_ADDRESS__)
 #define SIGHTLINE_VECTOR_CLONES [[gnu::target_clones("arch=x86-64-v4", "avx2", "default")]]
+#define SIGHTLINE_X86_CLONES 1  // (for kernels that pick their variant by hand)
 #else
 #define SIGHTLINE_VECTOR_CLONES
+#define SIGHTLINE_X86_CLONES 0
 #endif
 
 namespace sightline::perception {

@@ -28,7 +28,12 @@ namespace sightline::perception {
 class GroundRemover {
  public:
   static constexpr int kMaxBaselineRows = 64;
-  static constexpr int kStripColumns = 16;  // the partner search's vector width
+  // The partner search's widest vector (16 floats, AVX-512): rows are padded to whole strips.
+  static constexpr int kStripColumns = 16;
+  // One row of the partner search, for the CPU's vector width (see ground_remover.cpp).
+  using PartnerSearch = bool (*)(const float* __restrict, const float* const* __restrict, int, int,
+                                 float, std::int32_t* __restrict, float* __restrict,
+                                 float* __restrict, float* __restrict);
   GroundRemover(const ProjectionOptions& projection, const GroundOptions& options);
   // New thresholds; savitzky_golay_window must be the constructor's (its kernel is precomputed).
   void retune(const GroundOptions& options) { options_ = options; }
@@ -66,6 +71,7 @@ class GroundRemover {
   std::vector<std::int32_t> offset_;
   std::vector<float> planes_;
   std::vector<std::int32_t> queue_;  // the BFS queue, one slot per pixel
+  PartnerSearch search_partners_;
   float coefficients_[9] = {};
   int half_window_ = 0;
 };

@@ -14,6 +14,8 @@ namespace {
 constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
 constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
+GroundRemover::PartnerSearch pick_partner_search();  // (with the kernels, below)
+
 // Quadratic Savitzky-Golay smoothing coefficients (numerators, then the norm).
 void savitzky_golay(int window, float* out, int& half) {
   static const float k5[] = {-3, 12, 17, 12, -3};
@@ -72,7 +74,8 @@ GroundRemover::GroundRemover(const ProjectionOptions& projection, const GroundOp
       offset_(static_cast<std::size_t>(strip_stride(projection.cols))),
       planes_(4 * static_cast<std::size_t>(max_baseline_rows() + 1) *
               strip_stride(projection.cols)),
-      queue_(raw_.size()) {
+      queue_(raw_.size()),
+      search_partners_(pick_partner_search()) {
   savitzky_golay(options.savitzky_golay_window, coefficients_, half_window_);
 }
 
@@ -106,34 +109,54 @@ namespace {
   for (std::size_t p = 0; p < n; ++p) labels[p] = range[p] > 0.0F ? label::kNone : label::kEmpty;
 }
 
-// The partner search works on strips of kLanes columns held in vector registers (GCC vector
-// extensions: AVX-512, AVX2 or SSE2 by clone, NEON on aarch64, so no intrinsics). A strip walks
-// down the rows until all its pixels are done; contiguous rows, no gather, no branch per pixel.
-constexpr int kLanes = GroundRemover::kStripColumns;
-using FloatLanes = float __attribute__((vector_size(kLanes * sizeof(float))));
-using IntLanes = std::int32_t __attribute__((vector_size(kLanes * sizeof(std::int32_t))));
+// The partner search works on strips of L columns held in vector registers (GCC vector
+// extensions, no intrinsics). A strip walks down the rows until all its pixels are done;
+// contiguous rows, no gather, no branch per pixel. L is 16 (one zmm) with AVX-512 and 8 (one ymm)
+// otherwise: a generic vector wider than the registers is split lane by lane (the AVX2 code of
+// a 16-lane strip took 3.5 times the instructions), so each ISA gets its own width.
+template <int L>
+struct Lanes;
+template <>
+struct Lanes<8> {
+  using F = float __attribute__((vector_size(8 * sizeof(float))));
+  using I = std::int32_t __attribute__((vector_size(8 * sizeof(std::int32_t))));
+};
+template <>
+struct Lanes<16> {
+  using F = float __attribute__((vector_size(16 * sizeof(float))));
+  using I = std::int32_t __attribute__((vector_size(16 * sizeof(std::int32_t))));
+};
 
-// These helpers are internal to this file and inlined, and the kernel below is called with
-// pointers only, so the warning that passing a 64-byte
-// vector by value has a different ABI with and without AVX-512 concerns no real call.
+// These helpers are internal to this file and inlined into the kernels, which are called with
+// pointers only, so the warning that passing a wide vector by value has another ABI with and
+// without AVX concerns no real call.
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wpsabi"
-inline FloatLanes load_lanes(const float* p) {
-  FloatLanes v;
+template <class V>
+[[gnu::always_inline]] inline V load_lanes(const float* p) {
+  V v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
 
-template <class Lanes, class T>
-inline void store_lanes(const Lanes& v, T* p) {
+template <class V, class T>
+[[gnu::always_inline]] inline void store_lanes(const V& v, T* p) {
   std::memcpy(p, &v, sizeof v);
 }
 
-inline bool any_lane(IntLanes m) {
-  m |= __builtin_shuffle(m, IntLanes{8, 9, 10, 11, 12, 13, 14, 15, 0, 0, 0, 0, 0, 0, 0, 0});
-  m |= __builtin_shuffle(m, IntLanes{4, 5, 6, 7, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
-  m |= __builtin_shuffle(m, IntLanes{2, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
-  m |= __builtin_shuffle(m, IntLanes{1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+template <int L>
+[[gnu::always_inline]] inline bool any_lane(typename Lanes<L>::I m) {
+  using I = typename Lanes<L>::I;
+  if constexpr (L == 16) {
+    m |= __builtin_shuffle(m, I{8, 9, 10, 11, 12, 13, 14, 15, 0, 0, 0, 0, 0, 0, 0, 0});
+    m |= __builtin_shuffle(m, I{4, 5, 6, 7, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+    m |= __builtin_shuffle(m, I{2, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+    m |= __builtin_shuffle(m, I{1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+  } else {
+    m |= __builtin_shuffle(m, I{4, 5, 6, 7, 0, 0, 0, 0});
+    m |= __builtin_shuffle(m, I{2, 3, 0, 0, 0, 0, 0, 0});
+    m |= __builtin_shuffle(m, I{1, 0, 0, 0, 0, 0, 0, 0});
+  }
   return m[0] != 0;
 }
 
@@ -142,45 +165,77 @@ inline bool any_lane(IntLanes m) {
 // offset[i] its row offset (0: none), d its x - x_below. below[k - 1] is the row k below, in the
 // same layout. The distance is summed as Eigen's squaredNorm sums it (d0^2 + (d1^2 + d2^2)).
 // Returns whether some valid pixel found none.
-[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES bool search_partners(
-    const float* __restrict row, const float* const* __restrict below, int reach, int stride,
-    float min_base2, std::int32_t* __restrict offset, float* __restrict dx, float* __restrict dy,
-    float* __restrict dz) {
-  const FloatLanes zero = {};
-  const FloatLanes base2 = zero + min_base2;
-  IntLanes unmatched = {};
-  for (int s = 0; s < stride; s += kLanes) {
-    const FloatLanes x = load_lanes(row + s);
-    const FloatLanes y = load_lanes(row + stride + s);
-    const FloatLanes z = load_lanes(row + 2 * stride + s);
-    const IntLanes valid = load_lanes(row + 3 * stride + s) > zero;
-    IntLanes pending = valid;  // -1 lanes: still looking
-    IntLanes found = {};
-    FloatLanes ex = zero;
-    FloatLanes ey = zero;
-    FloatLanes ez = zero;
-    for (int k = 1; k <= reach && any_lane(pending); ++k) {
+template <int L>
+[[gnu::always_inline]] inline bool search_strips(const float* __restrict row,
+                                                 const float* const* __restrict below, int reach,
+                                                 int stride, float min_base2,
+                                                 std::int32_t* __restrict offset,
+                                                 float* __restrict dx, float* __restrict dy,
+                                                 float* __restrict dz) {
+  using F = typename Lanes<L>::F;
+  using I = typename Lanes<L>::I;
+  const F zero = {};
+  const F base2 = zero + min_base2;
+  I unmatched = {};
+  for (int s = 0; s < stride; s += L) {
+    const F x = load_lanes<F>(row + s);
+    const F y = load_lanes<F>(row + stride + s);
+    const F z = load_lanes<F>(row + 2 * stride + s);
+    const I valid = load_lanes<F>(row + 3 * stride + s) > zero;
+    I pending = valid;  // -1 lanes: still looking
+    I found = {};
+    F ex = zero;
+    F ey = zero;
+    F ez = zero;
+    for (int k = 1; k <= reach && any_lane<L>(pending); ++k) {
       const float* b = below[k - 1];
-      const FloatLanes e0 = x - load_lanes(b + s);
-      const FloatLanes e1 = y - load_lanes(b + stride + s);
-      const FloatLanes e2 = z - load_lanes(b + 2 * stride + s);
-      const IntLanes take = pending & (load_lanes(b + 3 * stride + s) > zero);
+      const F e0 = x - load_lanes<F>(b + s);
+      const F e1 = y - load_lanes<F>(b + stride + s);
+      const F e2 = z - load_lanes<F>(b + 2 * stride + s);
+      const I take = pending & (load_lanes<F>(b + 3 * stride + s) > zero);
       ex = take ? e0 : ex;
       ey = take ? e1 : ey;
       ez = take ? e2 : ez;
-      found = take ? IntLanes{} + k : found;
-      const IntLanes far = e0 * e0 + (e1 * e1 + e2 * e2) >= base2;
+      found = take ? I{} + k : found;
+      const I far = e0 * e0 + (e1 * e1 + e2 * e2) >= base2;
       pending &= ~(take & far);
     }
-    unmatched |= valid & (found == IntLanes{});
+    unmatched |= valid & (found == I{});
     store_lanes(found, offset + s);
     store_lanes(ex, dx + s);
     store_lanes(ey, dy + s);
     store_lanes(ez, dz + s);
   }
-  return any_lane(unmatched);
+  return any_lane<L>(unmatched);
 }
+
+#define SIGHTLINE_PARTNER_SEARCH_ARGS                                                       \
+  const float *__restrict row, const float *const *__restrict below, int reach, int stride, \
+      float min_base2, std::int32_t *__restrict offset, float *__restrict dx,               \
+      float *__restrict dy, float *__restrict dz
+#define SIGHTLINE_PARTNER_SEARCH_CALL row, below, reach, stride, min_base2, offset, dx, dy, dz
+
+bool search_partners_8(SIGHTLINE_PARTNER_SEARCH_ARGS) {
+  return search_strips<8>(SIGHTLINE_PARTNER_SEARCH_CALL);
+}
+#if SIGHTLINE_X86_CLONES
+[[gnu::target("avx2")]] bool search_partners_avx2(SIGHTLINE_PARTNER_SEARCH_ARGS) {
+  return search_strips<8>(SIGHTLINE_PARTNER_SEARCH_CALL);
+}
+[[gnu::target("arch=x86-64-v4")]] bool search_partners_avx512(SIGHTLINE_PARTNER_SEARCH_ARGS) {
+  return search_strips<16>(SIGHTLINE_PARTNER_SEARCH_CALL);
+}
+#endif
 #pragma GCC diagnostic pop
+
+// The widest strip kernel this CPU runs (the loader's choice for the clones, made here once).
+GroundRemover::PartnerSearch pick_partner_search() {
+#if SIGHTLINE_X86_CLONES
+  if (__builtin_cpu_supports("x86-64-v4")) return search_partners_avx512;
+  if (__builtin_cpu_supports("avx2")) return search_partners_avx2;
+#endif
+  return search_partners_8;
+}
 
 // partner[i] = the pixel `offset[i]` rows below pixel first + i, or -1 (vectorised).
 [[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void partner_row(const std::int32_t* __restrict offset,
@@ -218,7 +273,7 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
     for (int k = 1; k <= reach; ++k) below[k - 1] = slot(row - k);
     std::int32_t* partner = partner_.data() + base;
     const bool unmatched =
-        search_partners(planes, below, reach, stride, min_base2, offset, dx, dy, dz);
+        search_partners_(planes, below, reach, stride, min_base2, offset, dx, dy, dz);
     partner_row(offset, static_cast<int>(base), cols, partner);
     for (int col = 0; unmatched && col < cols; ++col) {
       if (offset[col] > 0 || !(range[base + col] > 0.0F)) continue;
