@@ -8,7 +8,7 @@ namespace sightline::perception {
 namespace {
 
 // Row kernels as separate functions with restrict pointers: GCC vectorises these, but not the
-// same loops written inline over three channels.
+// same loops written inline.
 [[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void scaled(float* __restrict out,
                                                       const float* __restrict a, float w, int n) {
   for (int i = 0; i < n; ++i) out[i] = w * a[i];
@@ -18,11 +18,27 @@ namespace {
                                                           int n) {
   for (int i = 0; i < n; ++i) out[i] += w * a[i];
 }
-[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void add_scaled_pair(float* __restrict out,
-                                                               const float* __restrict a,
-                                                               const float* __restrict b, float w,
-                                                               int n) {
-  for (int i = 0; i < n; ++i) out[i] += w * (a[i] + b[i]);
+// The horizontal sums of one row: w0 a + w1 (a[-1] + a[+1]) + ... + wR (a[-R] + a[+R]), summed
+// in that order, for range, intensity and mask in one pass (`r`, `i`, `m` point at the row
+// inside its padding). One function per radius: GCC unrolls the taps and vectorises the row.
+template <int R>
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void horizontal_sums(
+    const float* __restrict r, const float* __restrict i, const float* __restrict m,
+    const float* __restrict w, int n, float* __restrict out_r, float* __restrict out_i,
+    float* __restrict out_m) {
+  for (int c = 0; c < n; ++c) {
+    float sr = w[0] * r[c];
+    float si = w[0] * i[c];
+    float sm = w[0] * m[c];
+    for (int k = 1; k <= R; ++k) {
+      sr += w[k] * (r[c - k] + r[c + k]);
+      si += w[k] * (i[c - k] + i[c + k]);
+      sm += w[k] * (m[c - k] + m[c + k]);
+    }
+    out_r[c] = sr;
+    out_i[c] = si;
+    out_m[c] = sm;
+  }
 }
 
 // The mask (1 where measured) and intensity 0 where not (vectorised).
@@ -111,13 +127,19 @@ void MaskedGaussianSmoother::smooth_row_horizontally(RangeImage& image, int row)
   float* __restrict out_r = ring_r_.data() + slot;
   float* __restrict out_i = ring_i_.data() + slot;
   float* __restrict out_m = ring_m_.data() + slot;
-  scaled(out_r, pad_r + r, weights_[0], cols);
-  scaled(out_i, pad_i + r, weights_[0], cols);
-  scaled(out_m, pad_m + r, weights_[0], cols);
-  for (int k = 1; k <= r; ++k) {
-    add_scaled_pair(out_r, pad_r + r - k, pad_r + r + k, weights_[k], cols);
-    add_scaled_pair(out_i, pad_i + r - k, pad_i + r + k, weights_[k], cols);
-    add_scaled_pair(out_m, pad_m + r - k, pad_m + r + k, weights_[k], cols);
+  switch (r) {
+    case 1:
+      return horizontal_sums<1>(pad_r + r, pad_i + r, pad_m + r, weights_, cols, out_r, out_i,
+                                out_m);
+    case 2:
+      return horizontal_sums<2>(pad_r + r, pad_i + r, pad_m + r, weights_, cols, out_r, out_i,
+                                out_m);
+    case 3:
+      return horizontal_sums<3>(pad_r + r, pad_i + r, pad_m + r, weights_, cols, out_r, out_i,
+                                out_m);
+    default:
+      return horizontal_sums<4>(pad_r + r, pad_i + r, pad_m + r, weights_, cols, out_r, out_i,
+                                out_m);
   }
 }
 

@@ -47,6 +47,11 @@ std::uint32_t RowFiller::fill(RangeImage& image) {
   const int cols = image.cols;
   const float max_jump = static_cast<float>(options_.max_range_ratio_jump);
   std::uint32_t filled = 0;
+  float* range = image.range.data();
+  float* intensity = image.intensity.data();
+  Eigen::Vector3f* xyz = image.xyz.data();
+  std::int32_t* index = image.index.data();
+  std::uint8_t* filled_mark = image.filled.data();
   // Row-major walk (cache friendly); each column remembers its last measured row.
   for (int row = 0; row < image.rows; ++row) {
     find_gaps(image.range.data() + static_cast<std::size_t>(row) * cols, cols, row,
@@ -65,19 +70,25 @@ std::uint32_t RowFiller::fill(RangeImage& image) {
       const int gap = row - last - 1;
       const int a = last * cols + col;
       const int b = row * cols + col;
-      const float ra = image.range[a];
-      const float rb = image.range[b];
+      // The two ends in locals: the writes below could alias them for the compiler, which would
+      // then reload all eight values for every filled pixel.
+      const float ra = range[a];
+      const float rb = range[b];
+      const float ia = intensity[a];
+      const float ib = intensity[b];
+      const Eigen::Vector3f xa = xyz[a];
+      const Eigen::Vector3f xb = xyz[b];
       const float span = static_cast<float>(gap + 1);
       for (int k = 1; k <= gap; ++k) {
         const float u = static_cast<float>(k) / span;
         const int p = (last + k) * cols + col;
-        image.range[p] = ra + u * (rb - ra);
-        image.intensity[p] = image.intensity[a] + u * (image.intensity[b] - image.intensity[a]);
-        image.xyz[p] = image.xyz[a] + u * (image.xyz[b] - image.xyz[a]);
-        image.index[p] = -1;
-        image.filled[p] = 1;
-        ++filled;
+        range[p] = ra + u * (rb - ra);
+        intensity[p] = ia + u * (ib - ia);
+        xyz[p] = xa + u * (xb - xa);
+        index[p] = -1;
+        filled_mark[p] = 1;
       }
+      filled += static_cast<std::uint32_t>(gap);
     }
   }
   return filled;
