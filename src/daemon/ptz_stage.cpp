@@ -193,10 +193,11 @@ void PtzStage::visit(const planner::Waypoint& w, const Eigen::Isometry3d& T_worl
   if (r.status == drivers::MoveStatus::kLinkDown) {
     ready_ = false;
     spdlog::warn("PTZ head: link lost ({}); reconnecting", link_->status().last_error);
-  } else if (r.status == drivers::MoveStatus::kTimeout) {
-    // No answer after the driver's retries: a head unplugged mid-move looks like this (the
-    // device node can stay open), and so does one that lost power. Reconnecting re-initialises
-    // it; otherwise every later move would time out too and status would still say "moving".
+  } else if (r.status == drivers::MoveStatus::kTimeout && !r.pose_valid) {
+    // No answer at all after the driver's retries (a stalled head still reports its pose): a
+    // head unplugged mid-move looks like this (the device node can stay open), and so does one
+    // that lost power. Reconnecting re-initialises it; otherwise every later move would time out
+    // too and status would still say "moving".
     ready_ = false;
     spdlog::warn("PTZ head: no answer to move {} after {} attempts; reconnecting", w.id,
                  r.attempts);
