@@ -151,6 +151,38 @@ TEST_F(SightlinedPtz, PicksUpTheHeadWhenItAppearsAndLogsConfirmedMoves) {
   EXPECT_NE(log.find("connected"), std::string::npos) << log;
 }
 
+// A head that answers but does not move (a mechanical stall) times out on every move, yet it is
+// still there: the daemon keeps its link and does not reconnect (only a move with no answer at
+// all means the head is gone).
+TEST_F(SightlinedPtz, AStalledHeadTimesOutButStaysConnected) {
+  const config::HeadConfig head = config::load_head_config(head_profile());
+  const std::string link = (dir_ / "ttyPTZ").string();
+  tools::PtySimulator sim(head.model, link, 0.002);
+  std::string error;
+  ASSERT_TRUE(sim.start(error)) << error;
+  tools::SimFaults faults;
+  faults.stall = true;
+  sim.set_faults(faults);
+  write_config(link);
+  const auto status = run_daemon();
+  sim.stop();
+  const std::string log = read_text(dir_ / "sightlined.log");
+  ASSERT_TRUE(status.has_value()) << log;
+  EXPECT_EQ(*status, 0) << log;
+  const auto moves = read_lines(dir_ / "out" / "head_moves.jsonl");
+  ASSERT_FALSE(moves.empty()) << log;
+  for (const std::string& line : moves) {
+    const auto j = nlohmann::json::parse(line);
+    EXPECT_NE(j["status"], "arrived") << line;
+    EXPECT_FALSE(j["achieved"].is_null()) << line;  // it answered with its (unmoved) pose
+  }
+  EXPECT_EQ(log.find("reconnecting"), std::string::npos) << log;
+  EXPECT_EQ(log.find("reconnected"), std::string::npos) << log;
+  EXPECT_NE(log.find("0 arrived, " + std::to_string(moves.size()) + " errors, 0 reconnects"),
+            std::string::npos)
+      << log;
+}
+
 // outputs.udp_target gets the head moves as well as the proposals: one datagram per line, the
 // same text as head_moves.jsonl / proposals.jsonl.
 TEST_F(SightlinedPtz, HeadMovesGoToTheBaseStationAsDatagrams) {

@@ -71,7 +71,7 @@ std::uint32_t RowFiller::fill(RangeImage& image) {
       const int a = last * cols + col;
       const int b = row * cols + col;
       // The two ends in locals: the writes below could alias them for the compiler, which would
-      // then reload all eight values for every filled pixel.
+      // then reload all ten values for every filled pixel.
       const float ra = range[a];
       const float rb = range[b];
       const float ia = intensity[a];
