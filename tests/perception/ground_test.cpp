@@ -73,6 +73,30 @@ TEST(GroundRemoval, ImageWidthsThatAreNotWholeStripsOfColumns) {
   }
 }
 
+TEST(GroundRemoval, ARetuneCannotGrowThePartnerSearchBeyondItsRing) {
+  // max_baseline_rows sizes the partner search's row ring at construction: a retune asking for
+  // more rows is capped there (it must not index past the ring), so it gives what 12 rows give.
+  const ProjectionOptions o;
+  std::vector<int> truth;
+  test::Scene scene = corridor(Eigen::Vector3d::UnitZ(), 0.01);
+  const Cloud cloud = test::cast(scene, o, truth);
+  RangeImage image(o);
+  Projector(o).project(cloud.view(), image);
+  GroundOptions built;
+  built.max_baseline_rows = 12;
+  GroundRemover reference(o, built);
+  GroundRemover retuned(o, built);
+  GroundOptions more = built;
+  more.max_baseline_rows = GroundRemover::kMaxBaselineRows;
+  retuned.retune(more);
+  std::vector<std::int32_t> labels_reference(image.pixels());
+  std::vector<std::int32_t> labels_retuned(image.pixels());
+  const std::uint32_t ground = reference.remove(image, Eigen::Vector3f::UnitZ(), labels_reference);
+  EXPECT_GT(ground, 0U);
+  EXPECT_EQ(retuned.remove(image, Eigen::Vector3f::UnitZ(), labels_retuned), ground);
+  EXPECT_EQ(labels_retuned, labels_reference);
+}
+
 TEST(GroundRemoval, ASlopedFloorIsGround) {
   // A 10 deg ramp rising ahead (gravity still along -z).
   const Eigen::Vector3d ramp(-std::sin(10 * kDeg), 0, std::cos(10 * kDeg));

@@ -35,7 +35,8 @@ class GroundRemover {
                                  float, std::int32_t* __restrict, float* __restrict,
                                  float* __restrict, float* __restrict);
   GroundRemover(const ProjectionOptions& projection, const GroundOptions& options);
-  // New thresholds; savitzky_golay_window must be the constructor's (its kernel is precomputed).
+  // New thresholds; savitzky_golay_window must be the constructor's (its kernel is precomputed),
+  // and max_baseline_rows is capped at the constructor's (it sizes the partner search's ring).
   void retune(const GroundOptions& options) { options_ = options; }
 
   // Writes label::kGround or label::kNone into every valid pixel of `labels`, label::kEmpty into
@@ -53,15 +54,17 @@ class GroundRemover {
  private:
   void compute_inclination(const RangeImage& image, const Eigen::Vector3f& up);
   void smooth_columns(int rows, int cols);
-  // (the config allows 1 to kMaxBaselineRows)
+  // At most what the row ring was built for: a retune cannot grow it (the config allows 1 to
+  // kMaxBaselineRows; with_tunables keeps the running value).
   int max_baseline_rows() const {
-    return std::clamp(options_.max_baseline_rows, 1, kMaxBaselineRows);
+    return std::clamp(options_.max_baseline_rows, 1, ring_rows_ - 1);
   }
   static int strip_stride(int cols) {
     return (cols + kStripColumns - 1) / kStripColumns * kStripColumns;
   }
 
   GroundOptions options_;
+  int ring_rows_;  // rows the partner search's ring holds: max_baseline_rows + 1 at construction
   std::vector<float> raw_;
   std::vector<float> smoothed_;
   std::vector<std::int32_t> partner_;  // the pixel the inclination was measured against

@@ -67,13 +67,13 @@ void smooth_row(float* __restrict out, const float* __restrict centre, int cols,
 
 GroundRemover::GroundRemover(const ProjectionOptions& projection, const GroundOptions& options)
     : options_(options),
+      ring_rows_(std::clamp(options.max_baseline_rows, 1, kMaxBaselineRows) + 1),
       raw_(static_cast<std::size_t>(projection.rows) * projection.cols),
       smoothed_(raw_.size()),
       partner_(raw_.size()),
       row_d_(3 * static_cast<std::size_t>(strip_stride(projection.cols))),
       offset_(static_cast<std::size_t>(strip_stride(projection.cols))),
-      planes_(4 * static_cast<std::size_t>(max_baseline_rows() + 1) *
-              strip_stride(projection.cols)),
+      planes_(4 * static_cast<std::size_t>(ring_rows_) * strip_stride(projection.cols)),
       queue_(raw_.size()),
       search_partners_(pick_partner_search()) {
   savitzky_golay(options.savitzky_golay_window, coefficients_, half_window_);
