@@ -41,6 +41,39 @@ TEST(Projection, KeepsTheNearestReturnAndMapsAzimuthClockwise) {
   EXPECT_EQ(image.index[pixel], 1);
 }
 
+// Every pixel of the default 180 x 1200 image, probed at 0.01 of a pixel inside each of its four
+// edges in turn, from 7 m away: each probe must land in its own pixel (the polynomial atan2 that
+// bins rows and columns is accurate to < 2e-6 rad; a pixel is 5.8e-3 rad tall, 5.2e-3 wide).
+TEST(Projection, PointsJustInsideEveryPixelsEdgesLandInThatPixel) {
+  const ProjectionOptions o;  // the defaults: 180 x 1200 over [-30, 30] deg
+  Projector projector(o);
+  const int pixels = o.rows * o.cols;
+  const double row_step = projector.row_step_rad();
+  const double col_step = projector.col_step_rad();
+  const double edge_row[4] = {-0.49, 0.49, 0.0, 0.0};
+  const double edge_col[4] = {0.0, 0.0, -0.49, 0.49};
+  for (int k = 0; k < 4; ++k) {
+    Cloud cloud(static_cast<std::size_t>(pixels));
+    for (int row = 0; row < o.rows; ++row) {
+      for (int col = 0; col < o.cols; ++col) {
+        const double el = projector.elevation_of_row_rad(row) + edge_row[k] * row_step;
+        const double az = projector.azimuth_of_col_rad(col) + edge_col[k] * col_step;
+        const double r = 7.0;  // (azimuth clockwise from x: y = -sin)
+        cloud.points[cloud.size++] = {static_cast<float>(r * std::cos(el) * std::cos(az)),
+                                      static_cast<float>(-r * std::cos(el) * std::sin(az)),
+                                      static_cast<float>(r * std::sin(el)), 50.0F};
+      }
+    }
+    RangeImage image(o);
+    const ProjectionCounters c = projector.project(cloud.view(), image);
+    EXPECT_EQ(c.projected, cloud.size) << "edge " << k;
+    EXPECT_EQ(c.occupied_pixels, static_cast<std::uint32_t>(pixels)) << "edge " << k;
+    int misplaced = 0;
+    for (int p = 0; p < pixels; ++p) misplaced += image.index[p] != p ? 1 : 0;
+    EXPECT_EQ(misplaced, 0) << "edge " << k;
+  }
+}
+
 RangeImage column_image(const std::vector<float>& ranges) {
   ProjectionOptions o = small_image();
   o.rows = static_cast<int>(ranges.size());

@@ -1,9 +1,12 @@
 // The whole frame on the seeded synthetic tunnel: every box near the robot gets its own passed
 // cluster and exactly one proposal, walls never pass in full mode, uniqueness holds across
-// frames, admission follows d_min/theta_min, and deskew straightens a walking robot's floor.
+// frames, admission follows d_min/theta_min, deskew straightens a walking robot's floor, and the
+// window's transform into the LiDAR frame stays precise kilometres from the world origin.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "sightline/perception/frame_pipeline.hpp"
 #include "sightline/perception/synthetic_tunnel.hpp"
@@ -145,6 +148,35 @@ TEST(FramePipeline, DeskewPutsAWalkingRobotsFloorBackOnThePlane) {
   const double without = floor_spread_m(false);
   EXPECT_LT(with, 0.005);
   EXPECT_GT(without, 3.0 * with);
+}
+
+// The float transform splits the frame origin into a float and the float of its remainder. Far
+// from the world origin a plain float origin would be off by up to half its ulp (1.2e-4 m at
+// 2.5 km) for every point of the window; the split keeps the error at the float rounding of the
+// result (about 1e-6 m at 10 m).
+TEST(WorldToLidar, StaysPreciseKilometresFromTheWorldOrigin) {
+  TimedPose pose;
+  pose.position = Eigen::Vector3d(2503.123456789, -1800.987654321, 412.5555555);
+  pose.rotation =
+      Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d(0.2, -0.3, 1.0).normalized()));
+  const WorldToLidar transform(pose);
+  const Eigen::Matrix3d rt = pose.rotation.toRotationMatrix().transpose();
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> offset(-20.0, 20.0);
+  double worst = 0.0;
+  for (int i = 0; i < 10000; ++i) {
+    // A stored world point is a float; the reference transforms exactly that float in double.
+    const Eigen::Vector3f world =
+        (pose.position + Eigen::Vector3d(offset(random), offset(random), offset(random)))
+            .cast<float>();
+    const Eigen::Vector3d expected = rt * (world.cast<double>() - pose.position);
+    float x;
+    float y;
+    float z;
+    transform.apply({world.x(), world.y(), world.z(), 0.0F}, x, y, z);
+    worst = std::max(worst, (Eigen::Vector3d(x, y, z) - expected).cwiseAbs().maxCoeff());
+  }
+  EXPECT_LT(worst, 1e-5);
 }
 
 }  // namespace

@@ -32,19 +32,21 @@ struct AccumulationCounters {
   std::uint64_t points_over_capacity = 0;
 };
 
-// p_lidar = R^T (p_world - t) for one frame pose, the subtraction in double (far-from-origin
-// worlds stay exact). One definition for transform_into() and the fused projection, so both give
-// the same bits.
+// p_lidar = R^T (p_world - t) for one frame pose. The origin is split into a float and the
+// float of its remainder, so that far from the world origin the subtraction keeps nearly double
+// precision in float arithmetic: the vectorised projection converts nothing to double (that
+// conversion was a fifth of its polar pass). One definition for transform_into() and the fused
+// projection, so both give the same bits.
 struct WorldToLidar {
   explicit WorldToLidar(const TimedPose& frame_pose);
   float rt[9];  // R^T, row-major
-  double origin[3];
+  float origin_high[3];
+  float origin_low[3];  // origin - origin_high
 
   void apply(const CloudPoint& in, float& x, float& y, float& z) const {
-    const float dx = static_cast<float>(in.x - origin[0]);
-    const float dy = static_cast<float>(in.y - origin[1]);
-    const float dz = static_cast<float>(in.z - origin[2]);
-    // Summed as Eigen's 3x3 * 3x1 product does (a0 b0 + (a1 b1 + a2 b2)): the same bits as before.
+    const float dx = (in.x - origin_high[0]) - origin_low[0];
+    const float dy = (in.y - origin_high[1]) - origin_low[1];
+    const float dz = (in.z - origin_high[2]) - origin_low[2];
     x = rt[0] * dx + (rt[1] * dy + rt[2] * dz);
     y = rt[3] * dx + (rt[4] * dy + rt[5] * dz);
     z = rt[6] * dx + (rt[7] * dy + rt[8] * dz);

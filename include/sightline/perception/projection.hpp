@@ -36,30 +36,30 @@ class Projector {
   double elevation_of_row_rad(int row) const;
   double azimuth_of_col_rad(int col) const;  // clockwise from x
   std::size_t memory_bytes() const {
-    return keys_.size() * sizeof(std::uint64_t) + row_of_bin_.size() * sizeof(int) +
-           row_top_sin_.size() * sizeof(float);
+    return keys_.size() * sizeof(std::uint64_t) + staged_.size() * sizeof(CloudPoint);
   }
 
  private:
   struct Chunk;
   void begin(ProjectionCounters& counters);
   void scatter(const Chunk& chunk, int n, std::uint32_t first_index, ProjectionCounters& counters);
-  template <class Gather>
+  template <bool kTransform>
   void gather(RangeImage& image, ProjectionCounters& counters, const CloudPoint* points,
-              const Gather& point_of);
+              const WorldToLidar& transform);
+  // The gather's staging block: 16 KiB, which stays in the L1 cache between its two passes.
+  static constexpr std::size_t kStagedPixels = 1024;
 
   ProjectionOptions options_;
   double row_step_rad_ = 0.0;
   double col_step_rad_ = 0.0;
   float cols_per_rad_ = 0.0F;
-  float sin_min_ = 0.0F;
-  float bins_per_sin_ = 0.0F;
-  std::vector<int> row_of_bin_;     // lowest row a sin(elevation) bin can hold
-  std::vector<float> row_top_sin_;  // sin of each row's upper edge
+  float rows_per_rad_ = 0.0F;
+  float elevation_min_rad_ = 0.0F;
   std::size_t pixels_ = 0;
   // Per pixel: (range bits << 32 | point index), min wins; all ~0 (no point) between calls.
   // After the pixels, a little padding that only the scatter's prefetch addresses.
   std::vector<std::uint64_t> keys_;
+  std::vector<CloudPoint> staged_;  // the gather's block of winning points
 };
 
 }  // namespace sightline::perception

@@ -90,11 +90,23 @@ Admission AccumulationWindow::offer(const Scan& scan, const PoseBuffer& poses,
   return Admission::kAdmitted;
 }
 
+namespace {
+
+// v = high + low, both floats. Out of line on purpose: inlined into the constructor's loop,
+// GCC 12's SLP vectoriser folded the double -> float -> double round trip of x and y away and
+// made low 0 (WorldToLidar.StaysPreciseKilometresFromTheWorldOrigin caught it).
+[[gnu::noinline]] void split_into_floats(double v, float& high, float& low) {
+  high = static_cast<float>(v);
+  low = static_cast<float>(v - static_cast<double>(high));
+}
+
+}  // namespace
+
 WorldToLidar::WorldToLidar(const TimedPose& frame_pose) {
   const Eigen::Matrix3f r = frame_pose.rotation.toRotationMatrix().transpose().cast<float>();
   for (int i = 0; i < 3; ++i) {
     for (int j = 0; j < 3; ++j) rt[3 * i + j] = r(i, j);
-    origin[i] = frame_pose.position[i];
+    split_into_floats(frame_pose.position[i], origin_high[i], origin_low[i]);
   }
 }
 
