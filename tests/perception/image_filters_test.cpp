@@ -41,6 +41,22 @@ TEST(Projection, KeepsTheNearestReturnAndMapsAzimuthClockwise) {
   EXPECT_EQ(image.index[pixel], 1);
 }
 
+// No points at all (a cloud of capacity 0 has no storage): every pixel empty, with zeros.
+TEST(Projection, AnEmptyCloudGivesAnEmptyImage) {
+  const ProjectionOptions o = small_image();
+  RangeImage image(o);
+  image.xyz.assign(image.pixels(), Eigen::Vector3f(1.0F, 2.0F, 3.0F));  // last frame's values
+  const Cloud cloud(0);
+  const ProjectionCounters c = Projector(o).project(cloud.view(), image);
+  EXPECT_EQ(c.projected, 0U);
+  EXPECT_EQ(c.occupied_pixels, 0U);
+  for (std::size_t p = 0; p < image.pixels(); ++p) {
+    ASSERT_EQ(image.range[p], 0.0F);
+    ASSERT_EQ(image.index[p], -1);
+    ASSERT_EQ(image.xyz[p], Eigen::Vector3f::Zero());
+  }
+}
+
 // Every pixel of the default 180 x 1200 image, probed at 0.01 of a pixel inside each of its four
 // edges in turn, from 7 m away: each probe must land in its own pixel (the polynomial atan2 that
 // bins rows and columns is accurate to < 2e-6 rad; a pixel is 5.8e-3 rad tall, 5.2e-3 wide).

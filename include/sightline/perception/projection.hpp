@@ -45,7 +45,7 @@ class Projector {
   void scatter(const Chunk& chunk, int n, std::uint32_t first_index, ProjectionCounters& counters);
   template <bool kTransform>
   void gather(RangeImage& image, ProjectionCounters& counters, const CloudPoint* points,
-              const WorldToLidar& transform);
+              std::size_t point_count, const WorldToLidar& transform);
   // The gather's staging block: 16 KiB, which stays in the L1 cache between its two passes.
   static constexpr std::size_t kStagedPixels = 1024;
 

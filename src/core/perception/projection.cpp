@@ -12,16 +12,17 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDegToRad = kPi / 180.0;
 constexpr std::uint64_t kNoPoint = ~std::uint64_t{0};
-constexpr std::int32_t kOutsideRange = std::numeric_limits<std::int32_t>::min();  // as a bin
+constexpr std::int32_t kOutsideRange = std::numeric_limits<std::int32_t>::min();  // pixel code
 constexpr std::int32_t kOutsideElevation = kOutsideRange + 1;
 // The gather's winners lie scattered over the window's storage (a cache miss each, ~70 % of the
-// gather's time without this); their indices are known from the keys it reads in order, so the
-// point this many pixels ahead is prefetched (32 to 256 measured: 96 to 256 equally good).
+// gather's time without this); their indices are known from the index image it reads in order, so
+// the point this many pixels ahead is prefetched (32 to 256 measured: 96 to 256 equally good).
 constexpr std::size_t kPrefetchPixels = 128;
 // The scatter's keys: a firing's points land in as many rows, and the next firings in the next
 // columns of the same rows, so the key line two ahead in the row (16 keys = 128 B) is the one
 // the sweep needs soon. Measured 8 / 16 / 32: 16 best.
 constexpr int kKeyPrefetch = 16;
+constexpr CloudPoint kZeroPoint{};
 }  // namespace
 
 Projector::Projector(const ProjectionOptions& options)
@@ -201,11 +202,13 @@ template <bool kTransform>
 // the keys' index counts in.
 template <bool kTransform>
 void Projector::gather(RangeImage& image, ProjectionCounters& counters, const CloudPoint* points,
-                       const WorldToLidar& transform) {
+                       std::size_t point_count, const WorldToLidar& transform) {
   counters.occupied_pixels = unpack_keys(keys_.data(), pixels_, image.range.data(),
                                          image.index.data(), image.filled.data());
   const std::int32_t* index = image.index.data();
   CloudPoint* __restrict staged = staged_.data();
+  // With no points there is no point 0 (and every pixel is empty).
+  const CloudPoint* base = point_count == 0 ? &kZeroPoint : points;
   const std::size_t n = pixels_;
   for (std::size_t first = 0; first < n; first += kStagedPixels) {
     const std::size_t count = std::min(kStagedPixels, n - first);
@@ -215,8 +218,9 @@ void Projector::gather(RangeImage& image, ProjectionCounters& counters, const Cl
         const std::int32_t ahead = index[px + kPrefetchPixels];
         if (ahead >= 0) __builtin_prefetch(points + ahead);
       }
-      // An empty pixel copies point 0 (a valid address, no branch); write_pixels zeroes it.
-      staged[k] = points[index[px] < 0 ? 0 : index[px]];
+      // An empty pixel copies point 0 and write_pixels zeroes it (a select of the index: GCC
+      // compiles a select of the point, or of its address, into a branch, 4 % slower).
+      staged[k] = base[index[px] < 0 ? 0 : index[px]];
     }
     write_pixels<kTransform>(staged, index + first, static_cast<int>(count), transform,
                              image.xyz[first].data(), image.intensity.data() + first);
@@ -236,7 +240,7 @@ ProjectionCounters Projector::project(std::span<const CloudPoint> cloud, RangeIm
                  chunk.outside_range, chunk.outside_elevation);
     scatter(chunk, n, static_cast<std::uint32_t>(first), counters);
   }
-  gather<false>(image, counters, cloud.data(), unused);
+  gather<false>(image, counters, cloud.data(), cloud.size(), unused);
   return counters;
 }
 
@@ -257,7 +261,7 @@ ProjectionCounters Projector::project(const AccumulationWindow& window, const Ti
       scatter(chunk, n, window.slot_first(s) + static_cast<std::uint32_t>(first), counters);
     }
   }
-  gather<true>(image, counters, window.storage(), transform);
+  gather<true>(image, counters, window.storage(), window.capacity_points(), transform);
   return counters;
 }
 
