@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "perception/test_scene.hpp"
@@ -146,6 +147,56 @@ TEST(MaskedSmoothing, EmptyPixelsNeitherPullValuesDownNorGetFilled) {
   EXPECT_LT(image.range[spike], 8.0F);
   EXPECT_GT(image.range[image.at(10, 11)], 7.0F);
   EXPECT_NEAR(image.xyz[spike].x(), image.range[spike], 1e-4);  // xyz follows the range
+}
+
+// Every kernel size against the definition, computed directly in double: each measured pixel's
+// range and intensity become the Gaussian-weighted means of the measured pixels under the kernel
+// (columns wrap, rows do not), empty pixels stay empty. Covers the image's edge rows (fewer
+// taps) and the interior rows (all 2r + 1 taps in one pass) of every radius.
+TEST(MaskedSmoothing, EveryKernelSizeGivesTheMaskedGaussianMean) {
+  const ProjectionOptions o = small_image();
+  RangeImage original(o);
+  for (std::size_t p = 0; p < original.pixels(); ++p) {
+    if ((p * 7919) % 5 == 0) continue;  // a fifth of the pixels empty, scattered
+    original.range[p] = 5.0F + static_cast<float>((p * 31) % 17) * 0.1F;
+    original.intensity[p] = static_cast<float>((p * 13) % 101);
+    original.xyz[p] = Eigen::Vector3f(original.range[p], 0, 0);
+  }
+  for (int size = 3; size <= 9; size += 2) {
+    const double sigma = 0.4 * size;
+    RangeImage image = original;
+    MaskedGaussianSmoother(o, SmoothOptions{true, size, sigma}).smooth(image);
+    const int r = size / 2;
+    double worst_range = 0.0;
+    double worst_intensity = 0.0;
+    for (int row = 0; row < o.rows; ++row) {
+      for (int col = 0; col < o.cols; ++col) {
+        const int p = original.at(row, col);
+        if (!original.valid(p)) {
+          ASSERT_EQ(image.range[p], 0.0F) << "size " << size;
+          continue;
+        }
+        double w_sum = 0.0;
+        double r_sum = 0.0;
+        double i_sum = 0.0;
+        for (int dr = -r; dr <= r; ++dr) {
+          if (row + dr < 0 || row + dr >= o.rows) continue;
+          for (int dc = -r; dc <= r; ++dc) {
+            const int q = original.at(row + dr, original.wrap_col(col + dc));
+            if (!original.valid(q)) continue;
+            const double w = std::exp(-0.5 * (dr * dr + dc * dc) / (sigma * sigma));
+            w_sum += w;
+            r_sum += w * original.range[q];
+            i_sum += w * original.intensity[q];
+          }
+        }
+        worst_range = std::max(worst_range, std::fabs(image.range[p] - r_sum / w_sum));
+        worst_intensity = std::max(worst_intensity, std::fabs(image.intensity[p] - i_sum / w_sum));
+      }
+    }
+    EXPECT_LT(worst_range, 1e-5) << "size " << size;
+    EXPECT_LT(worst_intensity, 1e-4) << "size " << size;
+  }
 }
 
 TEST(Normals, APlaneGivesItsNormalTowardTheSensor) {

@@ -42,7 +42,9 @@ class MaskedGaussianSmoother {
 
  private:
   void smooth_row_horizontally(RangeImage& image, int row);
+  void vertical_pass(int row, int cols, float* acc_r, float* acc_i, float* acc_m) const;
 
+  static constexpr int kMaxRadius = 4;
   int radius_ = 0;
   int ring_rows_ = 1;
   float weights_[10] = {};

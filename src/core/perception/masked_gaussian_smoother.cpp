@@ -41,6 +41,29 @@ template <int R>
   }
 }
 
+// The vertical sums of one channel over all 2R + 1 taps in one pass: out = w_0 a_0 + w_1 a_1 +
+// ..., summed in that order (the order of the tap-by-tap passes at the image's edge rows, so the
+// same bits), where tap t is the ring row at offsets[t] and w_t its weight. One load a tap, one
+// store at the end, instead of reading and writing the sums once for every tap.
+template <int R>
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void vertical_sums(const float* __restrict ring,
+                                                             const std::size_t* offsets,
+                                                             const float* weights, int n,
+                                                             float* __restrict out) {
+  constexpr int kTaps = 2 * R + 1;
+  std::size_t o[kTaps];
+  float w[kTaps];
+  for (int t = 0; t < kTaps; ++t) {
+    o[t] = offsets[t];
+    w[t] = weights[t];
+  }
+  for (int c = 0; c < n; ++c) {
+    float sum = w[0] * ring[o[0] + c];
+    for (int t = 1; t < kTaps; ++t) sum += w[t] * ring[o[t] + c];
+    out[c] = sum;
+  }
+}
+
 // The mask (1 where measured) and intensity 0 where not (vectorised).
 [[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void mask_empty(const float* __restrict range,
                                                           std::size_t n, float* __restrict mask,
@@ -84,7 +107,7 @@ template <int R>
 
 MaskedGaussianSmoother::MaskedGaussianSmoother(const ProjectionOptions& projection,
                                                const SmoothOptions& options)
-    : radius_(options.enabled ? std::clamp(options.kernel_size / 2, 0, 4) : 0),
+    : radius_(options.enabled ? std::clamp(options.kernel_size / 2, 0, kMaxRadius) : 0),
       ring_rows_(2 * radius_ + 1),
       ring_r_(static_cast<std::size_t>(ring_rows_) * projection.cols),
       ring_i_(ring_r_.size()),
@@ -143,6 +166,34 @@ void MaskedGaussianSmoother::smooth_row_horizontally(RangeImage& image, int row)
   }
 }
 
+// The vertical sums of a row with all its 2r + 1 taps inside the image, each channel in one pass.
+void MaskedGaussianSmoother::vertical_pass(int row, int cols, float* acc_r, float* acc_i,
+                                           float* acc_m) const {
+  const int r = radius_;
+  std::size_t offsets[2 * kMaxRadius + 1];
+  float weights[2 * kMaxRadius + 1];
+  for (int t = 0; t <= 2 * r; ++t) {
+    const int q = row - r + t;
+    offsets[t] = static_cast<std::size_t>(q % ring_rows_) * cols;
+    weights[t] = weights_[t < r ? r - t : t - r];
+  }
+  const auto pass = [&](const std::vector<float>& ring, float* out) {
+    switch (r) {
+      case 1:
+        return vertical_sums<1>(ring.data(), offsets, weights, cols, out);
+      case 2:
+        return vertical_sums<2>(ring.data(), offsets, weights, cols, out);
+      case 3:
+        return vertical_sums<3>(ring.data(), offsets, weights, cols, out);
+      default:
+        return vertical_sums<4>(ring.data(), offsets, weights, cols, out);
+    }
+  };
+  pass(ring_r_, acc_r);
+  pass(ring_i_, acc_i);
+  pass(ring_m_, acc_m);
+}
+
 // Row by row: the vertical pass of a row needs the horizontal sums of the 2r + 1 rows around
 // it, kept in a ring of that many rows (not three whole-image buffers: 2.6 MB less for the
 // caches to hold). A row's horizontal sums are made before any row above it is written: the
@@ -162,17 +213,21 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
     // The first tap initialises the sums (0 + w x is w x: every input is >= +0), no clearing.
     const int first = std::max(row - r, 0);
     const int last = std::min(row + r, rows - 1);
-    for (int q = first; q <= last; ++q) {
-      const float w = weights_[q < row ? row - q : q - row];
-      const std::size_t offset = static_cast<std::size_t>(q % ring_rows_) * cols;
-      if (q == first) {
-        scaled(acc_r, ring_r_.data() + offset, w, cols);
-        scaled(acc_i, ring_i_.data() + offset, w, cols);
-        scaled(acc_m, ring_m_.data() + offset, w, cols);
-      } else {
-        add_scaled(acc_r, ring_r_.data() + offset, w, cols);
-        add_scaled(acc_i, ring_i_.data() + offset, w, cols);
-        add_scaled(acc_m, ring_m_.data() + offset, w, cols);
+    if (last - first == 2 * r) {
+      vertical_pass(row, cols, acc_r, acc_i, acc_m);
+    } else {  // an edge row: fewer taps
+      for (int q = first; q <= last; ++q) {
+        const float w = weights_[q < row ? row - q : q - row];
+        const std::size_t offset = static_cast<std::size_t>(q % ring_rows_) * cols;
+        if (q == first) {
+          scaled(acc_r, ring_r_.data() + offset, w, cols);
+          scaled(acc_i, ring_i_.data() + offset, w, cols);
+          scaled(acc_m, ring_m_.data() + offset, w, cols);
+        } else {
+          add_scaled(acc_r, ring_r_.data() + offset, w, cols);
+          add_scaled(acc_i, ring_i_.data() + offset, w, cols);
+          add_scaled(acc_m, ring_m_.data() + offset, w, cols);
+        }
       }
     }
     const std::size_t base = static_cast<std::size_t>(row) * cols;

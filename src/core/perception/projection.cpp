@@ -84,6 +84,18 @@ inline float clamp_for_int(float v, float lo, float hi) {
   return !(v >= lo) ? lo : (v > hi ? hi : v);
 }
 
+// atan2(z, h) for h >= 0, an elevation: fast_atan2's polynomial and selects without the two
+// that cannot apply (h < 0; h = z = 0 gives 0 anyway), so the same bits.
+inline float fast_elevation(float z, float h) {
+  constexpr float kHalfPi = static_cast<float>(kPi / 2.0);
+  const float az = std::fabs(z);
+  const float mx = h > az ? h : az;
+  const float mn = h > az ? az : h;
+  const float r = fast_atan_unit(mn / (mx == 0.0F ? 1.0F : mx));
+  const float e = az > h ? kHalfPi - r : r;
+  return z < 0.0F ? -e : e;
+}
+
 // Range and pixel of n points, and how many fell outside: straight-line code with selects only
 // (no libm call, no branch, no table lookup), which GCC vectorises, so that the scalar scatter
 // is left with the one access it cannot vectorise. The row comes from the elevation's own
@@ -108,7 +120,7 @@ template <bool kTransform>
     const float xy2 = x * x + y * y;
     const float r2 = xy2 + z * z;
     const bool in_range = !(r2 < k.min_r2 || r2 > k.max_r2);
-    const float row_f = (fast_atan2(z, std::sqrt(xy2)) - k.elevation_min) * k.rows_per_rad;
+    const float row_f = (fast_elevation(z, std::sqrt(xy2)) - k.elevation_min) * k.rows_per_rad;
     const bool in_elevation = row_f >= 0.0F && row_f < rows;  // (false for NaN)
     const auto row = static_cast<std::int32_t>(clamp_for_int(row_f, 0.0F, rows));
     float azimuth = fast_atan2(-y, x);  // clockwise from x, as the sensor counts
