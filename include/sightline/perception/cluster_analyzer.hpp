@@ -82,16 +82,22 @@ class ClusterAnalyzer {
   }
 
   // Fills clusters[0 .. cluster_count) from the labels (ids 1..cluster_count) and applies the
-  // filters (only in SegmentationMode::kFull; else every cluster passes).
+  // filters (only in SegmentationMode::kFull; else every cluster passes). The image has the
+  // constructor's projection size (or fewer pixels).
   void analyze(const RangeImage& image, const std::vector<std::int32_t>& labels,
                const std::vector<Eigen::Vector3f>& normals, const std::vector<std::int32_t>& seeds,
                std::uint32_t cluster_count, const Eigen::Isometry3f& world_from_lidar,
                std::vector<Cluster>& clusters);
+  std::size_t memory_bytes() const {
+    return labelled_.size() * sizeof(std::int32_t) +
+           axes_.size() * (sizeof(Eigen::Matrix3f) + 2 * sizeof(Eigen::Vector3f));
+  }
 
  private:
   FilterOptions options_;
   SegmentationMode mode_;
-  std::vector<Eigen::Matrix3f> axes_;  // PCA axes per cluster (columns)
+  std::vector<std::int32_t> labelled_;  // the labelled pixels of the image being analysed
+  std::vector<Eigen::Matrix3f> axes_;   // PCA axes per cluster (columns)
   std::vector<Eigen::Vector3f> obb_min_;
   std::vector<Eigen::Vector3f> obb_max_;
 };

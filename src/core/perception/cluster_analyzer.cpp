@@ -75,10 +75,11 @@ RejectedBy apply_filters(const FilterOptions& o, const Cluster& c) {
   return RejectedBy::kNone;
 }
 
-ClusterAnalyzer::ClusterAnalyzer(const ProjectionOptions& /*projection*/, const LabelOptions& label,
+ClusterAnalyzer::ClusterAnalyzer(const ProjectionOptions& projection, const LabelOptions& label,
                                  const FilterOptions& options)
     : options_(options),
       mode_(label.mode),
+      labelled_(static_cast<std::size_t>(projection.rows) * projection.cols),
       axes_(label.max_clusters),
       obb_min_(label.max_clusters),
       obb_max_(label.max_clusters) {}
@@ -93,11 +94,19 @@ void ClusterAnalyzer::analyze(const RangeImage& image, const std::vector<std::in
     clusters[i] = Cluster{};
     clusters[i].moments.seed_col = seeds[i];
   }
-  // Pass 1: moments.
+  // The labelled pixels in image order, listed without a branch per pixel: labelled and
+  // unlabelled pixels alternate irregularly, and a branch on it mispredicted in both passes.
   const int pixels = static_cast<int>(image.pixels());
+  std::int32_t* listed = labelled_.data();
+  std::size_t count_labelled = 0;
   for (int p = 0; p < pixels; ++p) {
+    listed[count_labelled] = p;
+    count_labelled += labels[p] > 0 ? 1 : 0;
+  }
+  // Pass 1: moments.
+  for (std::size_t k = 0; k < count_labelled; ++k) {
+    const int p = listed[k];
     const std::int32_t id = labels[p];
-    if (id <= 0) continue;
     ClusterMoments& m = clusters[id - 1].moments;
     const Eigen::Vector3f& x = image.xyz[p];
     const Eigen::Vector3d xd = x.cast<double>();
@@ -139,9 +148,9 @@ void ClusterAnalyzer::analyze(const RangeImage& image, const std::vector<std::in
     obb_max_[i] = -obb_min_[i];
   }
   // Pass 2: extents of the points along their cluster's PCA axes.
-  for (int p = 0; p < pixels; ++p) {
+  for (std::size_t k = 0; k < count_labelled; ++k) {
+    const int p = listed[k];
     const std::int32_t id = labels[p];
-    if (id <= 0) continue;
     const Eigen::Vector3f local = axes_[id - 1].transpose() * image.xyz[p];
     obb_min_[id - 1] = obb_min_[id - 1].cwiseMin(local);
     obb_max_[id - 1] = obb_max_[id - 1].cwiseMax(local);

@@ -101,7 +101,7 @@ std::size_t FramePipeline::memory_bytes() const {
          pixels * (sizeof(Eigen::Vector3f) + sizeof(std::int32_t)) +  // normals, labels
          ground_.memory_bytes() + smoother_.memory_bytes() +
          pixels * sizeof(std::int32_t) +  // labeler component
-         clusters * (2 * sizeof(Cluster) + sizeof(Proposal) + 64) +
+         analyzer_.memory_bytes() + clusters * (2 * sizeof(Cluster) + sizeof(Proposal) + 64) +
          options_.proposals.max_remembered * sizeof(Eigen::Vector3f);
 }
 

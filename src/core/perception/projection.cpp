@@ -227,8 +227,9 @@ void Projector::gather(RangeImage& image, ProjectionCounters& counters, const Cl
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t px = first + k;
       if (px + kPrefetchPixels < n) {
+        // An empty pixel ahead prefetches point 0 (cached, harmless): no branch to mispredict.
         const std::int32_t ahead = index[px + kPrefetchPixels];
-        if (ahead >= 0) __builtin_prefetch(points + ahead);
+        __builtin_prefetch(base + (ahead < 0 ? 0 : ahead));
       }
       // An empty pixel copies point 0 and write_pixels zeroes it (a select of the index: GCC
       // compiles a select of the point, or of its address, into a branch, 4 % slower).
