@@ -25,6 +25,7 @@ class RowFiller {
   std::vector<int> last_valid_row_;  // per column
   std::vector<float> last_range_;    // per column: range of that row
   std::vector<int> anchor_;          // per column of the current row: lower end of a gap, or -1
+  std::vector<int> gap_cols_;        // the current row's columns that close a gap
 };
 
 // Gaussian smoothing of range and intensity where each output is the weighted mean of the valid

@@ -1,7 +1,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 
 #include "sightline/perception/fast_math.hpp"
 #include "sightline/perception/image_filters.hpp"
@@ -39,7 +38,8 @@ RowFiller::RowFiller(const ProjectionOptions& projection, const FillOptions& opt
     : options_(options),
       last_valid_row_(static_cast<std::size_t>(projection.cols), -1),
       last_range_(last_valid_row_.size(), 0.0F),
-      anchor_(last_valid_row_.size(), -1) {}
+      anchor_(last_valid_row_.size(), -1),
+      gap_cols_(last_valid_row_.size()) {}
 
 std::uint32_t RowFiller::fill(RangeImage& image) {
   if (!options_.enabled) return 0;
@@ -57,16 +57,16 @@ std::uint32_t RowFiller::fill(RangeImage& image) {
     find_gaps(image.range.data() + static_cast<std::size_t>(row) * cols, cols, row,
               options_.max_gap_rows, max_jump, last_valid_row_.data(), last_range_.data(),
               anchor_.data());
+    // The columns whose pixel closes a gap, listed without a branch per column (gaps come
+    // irregularly along a row: a branch on them mispredicted).
+    int gaps = 0;
     for (int col = 0; col < cols; ++col) {
-      // Most pixels close no gap (anchor -1, all bits set): skip four such at a time.
-      std::uint64_t four[2] = {0, 0};
-      if (col + 4 <= cols) std::memcpy(four, anchor_.data() + col, sizeof four);
-      if ((four[0] & four[1]) == ~std::uint64_t{0}) {
-        col += 3;
-        continue;
-      }
+      gap_cols_[gaps] = col;
+      gaps += anchor_[col] >= 0 ? 1 : 0;
+    }
+    for (int g = 0; g < gaps; ++g) {
+      const int col = gap_cols_[g];
       const int last = anchor_[col];
-      if (last < 0) continue;
       const int gap = row - last - 1;
       const int a = last * cols + col;
       const int b = row * cols + col;
