@@ -76,7 +76,7 @@ class NormalEstimator {
 
   NormalOptions options_;
   // Row scratch of estimate() (a const call that allocates nothing): xyz of three image rows
-  // and of the output row as separate x, y, z arrays.
+  // as separate x, y, z arrays.
   mutable std::vector<float> rows_xyz_;
 };
 

@@ -8,25 +8,13 @@
 namespace sightline::perception {
 namespace {
 
-// One row of normals from three arrays back to 3 floats a pixel. x86-64's baseline SSE2 cannot
-// vectorise the 3-float stride; the AVX2 and AVX-512 clones of this copy and of
-// deinterleave_xyz can (2.8 M instructions a frame fewer).
-[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void interleave(const float* __restrict x,
-                                                          const float* __restrict y,
-                                                          const float* __restrict z, int first,
-                                                          int last, float* __restrict xyz) {
-  for (int i = first; i < last; ++i) {
-    xyz[3 * i] = x[i];
-    xyz[3 * i + 1] = y[i];
-    xyz[3 * i + 2] = z[i];
-  }
-}
-
 // Every pixel of one row's interior (not the wrapping columns): straight-line code with selects
 // over whole rows (which GCC vectorises), the same operations in the same order as
 // estimate_pixel, so the same bits. With all four neighbours (right, up, left, down) usable, one
 // product (right - left) x (up - down); else the sum of the products of the usable consecutive
-// pairs; each turned toward the sensor, then normalised (zero without any usable pair).
+// pairs; each turned toward the sensor, then normalised (zero without any usable pair) and
+// written as 3 floats a pixel into the row of the normal image. (Writing them there directly,
+// not through x, y, z arrays and a separate interleaving copy: normals 0.62 -> 0.48 ms.)
 struct RowView {
   const float* x;
   const float* y;
@@ -35,10 +23,8 @@ struct RowView {
 };
 [[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void normals_row(RowView centre, RowView up, RowView down,
                                                            float max_jump, int cols,
-                                                           float* __restrict nx,
-                                                           float* __restrict ny,
-                                                           float* __restrict nz) {
-  // (Only the outputs need restrict: the inputs are read-only, so they may alias each other.)
+                                                           float* __restrict out) {
+  // (Only the output needs restrict: the inputs are read-only, so they may alias each other.)
   for (int i = 1; i + 1 < cols; ++i) {
     const float r = centre.range[i];
     const float limit = max_jump * r;
@@ -109,16 +95,16 @@ struct RowView {
     const float len = std::sqrt(sx * sx + (sy * sy + sz * sz));
     const int use = (r > 0.0F ? 1 : 0) & (len > 0.0F ? 1 : 0);
     const float safe = len > 0.0F ? len : 1.0F;
-    nx[i] = use ? sx / safe : 0.0F;
-    ny[i] = use ? sy / safe : 0.0F;
-    nz[i] = use ? sz / safe : 0.0F;
+    out[3 * i] = use ? sx / safe : 0.0F;
+    out[3 * i + 1] = use ? sy / safe : 0.0F;
+    out[3 * i + 2] = use ? sz / safe : 0.0F;
   }
 }
 
 }  // namespace
 
 NormalEstimator::NormalEstimator(const ProjectionOptions& projection, const NormalOptions& options)
-    : options_(options), rows_xyz_(static_cast<std::size_t>(projection.cols) * 12) {}
+    : options_(options), rows_xyz_(static_cast<std::size_t>(projection.cols) * 9) {}
 
 void NormalEstimator::estimate(const RangeImage& image,
                                std::vector<Eigen::Vector3f>& normals) const {
@@ -128,15 +114,11 @@ void NormalEstimator::estimate(const RangeImage& image,
   const float* xyz = image.xyz.data()->data();
   const float* range = image.range.data();
   float* out = normals.data()->data();
-  // Scratch: x, y, z of three consecutive image rows (a ring: row r in slot r % 3), then the
-  // output row's x, y, z.
+  // Scratch: x, y, z of three consecutive image rows (a ring: row r in slot r % 3).
   const std::size_t n = static_cast<std::size_t>(cols);
   const auto slot = [&](int row, int axis) {
     return rows_xyz_.data() + ((row % 3) * 3 + axis) * n;
   };
-  float* nx = rows_xyz_.data() + 9 * n;
-  float* ny = nx + n;
-  float* nz = ny + n;
   const auto load = [&](int row) {
     deinterleave_xyz(xyz + 3 * n * row, cols, slot(row, 0), slot(row, 1), slot(row, 2));
   };
@@ -153,8 +135,7 @@ void NormalEstimator::estimate(const RangeImage& image,
     const auto view = [&](int r) {
       return RowView{slot(r, 0), slot(r, 1), slot(r, 2), range + n * r};
     };
-    normals_row(view(row), view(row + 1), view(row - 1), max_jump, cols, nx, ny, nz);
-    interleave(nx, ny, nz, 1, cols - 1, out + 3 * n * row);
+    normals_row(view(row), view(row + 1), view(row - 1), max_jump, cols, out + 3 * n * row);
     estimate_pixel(image, row, 0, normals);  // the wrapping columns
     estimate_pixel(image, row, cols - 1, normals);
   }
