@@ -76,11 +76,12 @@ template <int R>
 }
 
 // Where measured: range and intensity become the masked means (> 0: the pixel itself is valid)
-// and `scale` the factor new / old range; elsewhere everything stays and `scale` is 1 (x * 1 is
-// exact). `scale` may alias `sum_r` (each element is read before it is written).
+// and xyz (3 floats a pixel) moves along its ray by the factor new / old range; elsewhere
+// everything stays (x * 1 is exact). One pass, no factors stored for a second one over xyz (the
+// AVX2 and AVX-512 clones vectorise its stride).
 [[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void normalise_row(
-    const float* sum_r, const float* __restrict sum_i, const float* __restrict sum_m, int n,
-    float* __restrict range, float* __restrict intensity, float* scale) {
+    const float* __restrict sum_r, const float* __restrict sum_i, const float* __restrict sum_m,
+    int n, float* __restrict range, float* __restrict intensity, float* __restrict xyz) {
   for (int i = 0; i < n; ++i) {
     const float old_range = range[i];
     const bool valid = old_range > 0.0F;
@@ -88,18 +89,10 @@ template <int R>
     const float smoothed = sum_r[i] / weight;
     range[i] = valid ? smoothed : old_range;
     intensity[i] = valid ? sum_i[i] / weight : intensity[i];
-    scale[i] = valid ? smoothed / old_range : 1.0F;
-  }
-}
-
-// xyz (3 floats a pixel) moved along its ray by `scale` (a separate function: the 3-float stride
-// vectorises only in the AVX2 and AVX-512 clones).
-[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void scale_xyz(float* __restrict xyz,
-                                                         const float* __restrict scale, int n) {
-  for (int i = 0; i < n; ++i) {
-    xyz[3 * i] *= scale[i];
-    xyz[3 * i + 1] *= scale[i];
-    xyz[3 * i + 2] *= scale[i];
+    const float scale = valid ? smoothed / old_range : 1.0F;
+    xyz[3 * i] *= scale;
+    xyz[3 * i + 1] *= scale;
+    xyz[3 * i + 2] *= scale;
   }
 }
 
@@ -231,10 +224,8 @@ void MaskedGaussianSmoother::smooth(RangeImage& image) {
       }
     }
     const std::size_t base = static_cast<std::size_t>(row) * cols;
-    float* scale = acc_r;  // reused in place: the factor that moves xyz to the smoothed range
     normalise_row(acc_r, acc_i, acc_m, cols, image.range.data() + base,
-                  image.intensity.data() + base, scale);
-    scale_xyz(image.xyz[base].data(), scale, cols);
+                  image.intensity.data() + base, image.xyz[base].data());
   }
 }
 
