@@ -232,7 +232,7 @@ void Projector::gather(RangeImage& image, ProjectionCounters& counters, const Cl
         __builtin_prefetch(base + (ahead < 0 ? 0 : ahead));
       }
       // An empty pixel copies point 0 and write_pixels zeroes it (a select of the index: GCC
-      // compiles a select of the point, or of its address, into a branch: projection 5 % slower).
+      // compiles a select of the point, or of its address, into a branch, measurably slower).
       staged[k] = base[index[px] < 0 ? 0 : index[px]];
     }
     write_pixels<kTransform>(staged, index + first, static_cast<int>(count), transform,
