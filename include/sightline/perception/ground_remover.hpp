@@ -1,7 +1,8 @@
 #pragma once
 // Ground removal after Bogoslavskyi and Stachniss (2016): per column the inclination of the
-// line between a pixel and one below it, Savitzky-Golay smoothed along the column, then a BFS
-// from flat pixels in the lowest rows over neighbours of similar inclination.
+// line between a pixel and one below it, Savitzky-Golay smoothed along the column, then a
+// growth (the paper's BFS; any visiting order grows the same set) from flat pixels in the
+// lowest rows over neighbours of similar inclination.
 //
 // Made robust where the reference fails:
 // - Inclination is measured against the horizontal plane of the gravity direction given by the
@@ -48,7 +49,7 @@ class GroundRemover {
   const std::vector<float>& inclination() const { return smoothed_; }
   std::size_t memory_bytes() const {
     return (raw_.size() + smoothed_.size() + row_d_.size() + planes_.size()) * sizeof(float) +
-           (partner_.size() + offset_.size() + queue_.size()) * sizeof(std::int32_t);
+           (partner_.size() + offset_.size() + stack_.size()) * sizeof(std::int32_t);
   }
 
  private:
@@ -70,10 +71,11 @@ class GroundRemover {
   std::vector<std::int32_t> partner_;  // the pixel the inclination was measured against
   std::vector<float> row_d_;           // one row of x - x_partner, as x, y, z arrays
   // The partner search, one row at a time in strips of kStripColumns: per column the row offset of
-  // its partner (0: none below); the last max_baseline_rows + 1 rows as x, y, z and range arrays.
+  // its partner (0: none below); the last max_baseline_rows + 1 rows as x, y, z arrays (x NaN where
+  // there is no measurement).
   std::vector<std::int32_t> offset_;
   std::vector<float> planes_;
-  std::vector<std::int32_t> queue_;  // the BFS queue, one slot per pixel
+  std::vector<std::int32_t> stack_;  // the growth's pixels still to visit, one slot per pixel
   PartnerSearch search_partners_;
   float coefficients_[9] = {};
   int half_window_ = 0;

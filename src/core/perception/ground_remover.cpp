@@ -6,7 +6,10 @@
 #include <limits>
 
 #include "sightline/perception/fast_math.hpp"
-#include "sightline/perception/xyz_planes.hpp"
+
+#if SIGHTLINE_X86_CLONES
+#include <immintrin.h>
+#endif
 
 namespace sightline::perception {
 namespace {
@@ -73,8 +76,8 @@ GroundRemover::GroundRemover(const ProjectionOptions& projection, const GroundOp
       partner_(raw_.size()),
       row_d_(3 * static_cast<std::size_t>(strip_stride(projection.cols))),
       offset_(static_cast<std::size_t>(strip_stride(projection.cols))),
-      planes_(4 * static_cast<std::size_t>(ring_rows_) * strip_stride(projection.cols)),
-      queue_(raw_.size()),
+      planes_(3 * static_cast<std::size_t>(ring_rows_) * strip_stride(projection.cols), kNaN),
+      stack_(raw_.size()),
       search_partners_(pick_partner_search()) {
   savitzky_golay(options.savitzky_golay_window, coefficients_, half_window_);
 }
@@ -144,28 +147,54 @@ template <class V, class T>
   std::memcpy(p, &v, sizeof v);
 }
 
+// Whether any lane of a 0 / -1 mask is set. The partner search asks this once per row it looks
+// down, and the answer decides the loop's exit, so its latency is on the critical path.
+// Portable: log2(L) shuffles and ORs, a chain of 8 dependent instructions for 16 lanes.
 template <int L>
-[[gnu::always_inline]] inline bool any_lane(typename Lanes<L>::I m) {
-  using I = typename Lanes<L>::I;
-  if constexpr (L == 16) {
-    m |= __builtin_shuffle(m, I{8, 9, 10, 11, 12, 13, 14, 15, 0, 0, 0, 0, 0, 0, 0, 0});
-    m |= __builtin_shuffle(m, I{4, 5, 6, 7, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
-    m |= __builtin_shuffle(m, I{2, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
-    m |= __builtin_shuffle(m, I{1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
-  } else {
-    m |= __builtin_shuffle(m, I{4, 5, 6, 7, 0, 0, 0, 0});
-    m |= __builtin_shuffle(m, I{2, 3, 0, 0, 0, 0, 0, 0});
-    m |= __builtin_shuffle(m, I{1, 0, 0, 0, 0, 0, 0, 0});
+struct ShuffleAnyLane {
+  [[gnu::always_inline]] static bool any(typename Lanes<L>::I m) {
+    using I = typename Lanes<L>::I;
+    if constexpr (L == 16) {
+      m |= __builtin_shuffle(m, I{8, 9, 10, 11, 12, 13, 14, 15, 0, 0, 0, 0, 0, 0, 0, 0});
+      m |= __builtin_shuffle(m, I{4, 5, 6, 7, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+      m |= __builtin_shuffle(m, I{2, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+      m |= __builtin_shuffle(m, I{1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
+    } else {
+      m |= __builtin_shuffle(m, I{4, 5, 6, 7, 0, 0, 0, 0});
+      m |= __builtin_shuffle(m, I{2, 3, 0, 0, 0, 0, 0, 0});
+      m |= __builtin_shuffle(m, I{1, 0, 0, 0, 0, 0, 0, 0});
+    }
+    return m[0] != 0;
   }
-  return m[0] != 0;
-}
+};
 
-// For every pixel of a row (its x, y, z and range planes `stride` apart in `row`), the nearest
-// valid pixel below at least the baseline away, else the farthest valid one within `reach` rows:
-// offset[i] its row offset (0: none), d its x - x_below. below[k - 1] is the row k below, in the
-// same layout. The distance is summed as Eigen's squaredNorm sums it (d0^2 + (d1^2 + d2^2)).
-// Returns whether some valid pixel found none.
-template <int L>
+#if SIGHTLINE_X86_CLONES
+// One test instruction (vptest, vptestmd). Plain `inline`, not always_inline: GCC refuses to
+// force a target-specific function into the generic search_strips template, but inlines it
+// once search_strips is inlined into its kernel of the same target (the kernels' disassembly
+// has the test instruction and no call).
+struct Avx2AnyLane {
+  [[gnu::target("avx2")]] static inline bool any(Lanes<8>::I m) {
+    __m256i v;
+    std::memcpy(&v, &m, sizeof v);
+    return _mm256_testz_si256(v, v) == 0;
+  }
+};
+struct Avx512AnyLane {
+  [[gnu::target("avx512f")]] static inline bool any(Lanes<16>::I m) {
+    __m512i v;
+    std::memcpy(&v, &m, sizeof v);
+    return _mm512_test_epi32_mask(v, v) != 0;
+  }
+};
+#endif
+
+// For every pixel of a row (its x, y, z planes `stride` apart in `row`, x NaN where the pixel has
+// no measurement), the nearest valid pixel below at least the baseline away, else the farthest
+// valid one within `reach` rows: offset[i] its row offset (0: none), d its x - x_below.
+// below[k - 1] is the row k below, in the same layout. The distance is summed as Eigen's
+// squaredNorm sums it (d0^2 + (d1^2 + d2^2)). Returns whether some valid pixel found none.
+template <int L, class AnyLane>
 [[gnu::always_inline]] inline bool search_strips(const float* __restrict row,
                                                  const float* const* __restrict below, int reach,
                                                  int stride, float min_base2,
@@ -181,18 +210,19 @@ template <int L>
     const F x = load_lanes<F>(row + s);
     const F y = load_lanes<F>(row + stride + s);
     const F z = load_lanes<F>(row + 2 * stride + s);
-    const I valid = load_lanes<F>(row + 3 * stride + s) > zero;
+    const I valid = x == x;
     I pending = valid;  // -1 lanes: still looking
     I found = {};
     F ex = zero;
     F ey = zero;
     F ez = zero;
-    for (int k = 1; k <= reach && any_lane<L>(pending); ++k) {
+    for (int k = 1; k <= reach && AnyLane::any(pending); ++k) {
       const float* b = below[k - 1];
-      const F e0 = x - load_lanes<F>(b + s);
+      const F bx = load_lanes<F>(b + s);
+      const F e0 = x - bx;
       const F e1 = y - load_lanes<F>(b + stride + s);
       const F e2 = z - load_lanes<F>(b + 2 * stride + s);
-      const I take = pending & (load_lanes<F>(b + 3 * stride + s) > zero);
+      const I take = pending & (bx == bx);
       ex = take ? e0 : ex;
       ey = take ? e1 : ey;
       ez = take ? e2 : ez;
@@ -206,7 +236,7 @@ template <int L>
     store_lanes(ey, dy + s);
     store_lanes(ez, dz + s);
   }
-  return any_lane<L>(unmatched);
+  return AnyLane::any(unmatched);
 }
 
 #define SIGHTLINE_PARTNER_SEARCH_ARGS                                                       \
@@ -216,14 +246,14 @@ template <int L>
 #define SIGHTLINE_PARTNER_SEARCH_CALL row, below, reach, stride, min_base2, offset, dx, dy, dz
 
 bool search_partners_8(SIGHTLINE_PARTNER_SEARCH_ARGS) {
-  return search_strips<8>(SIGHTLINE_PARTNER_SEARCH_CALL);
+  return search_strips<8, ShuffleAnyLane<8>>(SIGHTLINE_PARTNER_SEARCH_CALL);
 }
 #if SIGHTLINE_X86_CLONES
 [[gnu::target("avx2")]] bool search_partners_avx2(SIGHTLINE_PARTNER_SEARCH_ARGS) {
-  return search_strips<8>(SIGHTLINE_PARTNER_SEARCH_CALL);
+  return search_strips<8, Avx2AnyLane>(SIGHTLINE_PARTNER_SEARCH_CALL);
 }
 [[gnu::target("arch=x86-64-v4")]] bool search_partners_avx512(SIGHTLINE_PARTNER_SEARCH_ARGS) {
-  return search_strips<16>(SIGHTLINE_PARTNER_SEARCH_CALL);
+  return search_strips<16, Avx512AnyLane>(SIGHTLINE_PARTNER_SEARCH_CALL);
 }
 #endif
 #pragma GCC diagnostic pop
@@ -235,6 +265,21 @@ GroundRemover::PartnerSearch pick_partner_search() {
   if (__builtin_cpu_supports("avx2")) return search_partners_avx2;
 #endif
   return search_partners_8;
+}
+
+// x[i], y[i], z[i] of a row's interleaved xyz, x NaN where range[i] is not positive (vectorised).
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void masked_planes(const float* __restrict xyz,
+                                                             const float* __restrict range, int n,
+                                                             float* __restrict x,
+                                                             float* __restrict y,
+                                                             float* __restrict z) {
+  for (int i = 0; i < n; ++i) {
+    const float xi = xyz[3 * i];  // (loaded unconditionally: a load under the select does not
+                                  // vectorise)
+    x[i] = range[i] > 0.0F ? xi : kNaN;
+    y[i] = xyz[3 * i + 1];
+    z[i] = xyz[3 * i + 2];
+  }
 }
 
 // partner[i] = the pixel `offset[i]` rows below pixel first + i, or -1 (vectorised).
@@ -259,16 +304,16 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
   float* dy = dx + stride;
   float* dz = dy + stride;
   std::int32_t* offset = offset_.data();
-  // The last max_rows + 1 rows as x, y, z and range planes (padding to whole strips: zero range).
+  // The last max_rows + 1 rows as x, y, z planes, x NaN where there is no measurement (the range
+  // plane this replaces was a fourth load per row searched; padding to whole strips: NaN).
   const auto slot = [&](int row) {
-    return planes_.data() + static_cast<std::size_t>(row % ring_rows) * 4 * stride;
+    return planes_.data() + static_cast<std::size_t>(row % ring_rows) * 3 * stride;
   };
   const float* below[kMaxBaselineRows];
   for (int row = 0; row < rows; ++row) {
     const std::size_t base = static_cast<std::size_t>(row) * cols;
     float* planes = slot(row);
-    deinterleave_xyz(xyz + 3 * base, cols, planes, planes + stride, planes + 2 * stride);
-    std::copy(range + base, range + base + cols, planes + 3 * stride);
+    masked_planes(xyz + 3 * base, range + base, cols, planes, planes + stride, planes + 2 * stride);
     const int reach = std::min(max_rows, row);
     for (int k = 1; k <= reach; ++k) below[k - 1] = slot(row - k);
     std::int32_t* partner = partner_.data() + base;
@@ -329,10 +374,12 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
   const float height_step = static_cast<float>(options_.max_height_step_m);
   const float bend = static_cast<float>(options_.max_bend_deg * kDegToRad);
   std::uint32_t ground = 0;
-  // The BFS queue: every pixel enters at most once (it is labelled ground as it enters), so a
-  // plain array of all pixels with a read and a write index, no ring buffer.
-  std::int32_t* queue = queue_.data();
-  std::size_t head = 0;
+  // The pixels labelled ground whose neighbours are still to be visited. Every pixel enters at
+  // most once (it is labelled as it enters), so an array of all pixels never overflows. A stack,
+  // not the BFS's queue: the grown set does not depend on the order (a pixel becomes ground iff
+  // a chain of accepted steps leads to it from a seed, and every ground pixel visits all its
+  // neighbours), and depth first visits pixels near the last ones, which is faster.
+  std::int32_t* stack = stack_.data();
   std::size_t tail = 0;
   // Seeds: flat pixels among the lowest valid rows of every column.
   for (int col = 0; col < cols; ++col) {
@@ -344,7 +391,7 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
       const float a = smoothed_[p];
       if (!std::isnan(a) && a < start && labels[p] == label::kNone) {
         labels[p] = label::kGround;
-        queue[tail++] = p;
+        stack[tail++] = p;
         ++ground;
       }
     }
@@ -360,8 +407,8 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
   std::int32_t* label = labels.data();
   const int pixels = rows * cols;
   const double inv_cols = 1.0 / cols;
-  while (head != tail) {
-    const int p = queue[head++];
+  while (tail != 0) {
+    const int p = stack[--tail];
     // p / cols without a division (it stalls the loop): (p + 0.5) / cols is at least 0.5 / cols
     // from an integer, far more than the rounding error of the double product.
     const int col = p - static_cast<int>((p + 0.5) * inv_cols) * cols;
@@ -389,10 +436,10 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
       const float horizontal = std::sqrt(std::max(0.0F, e0 * e0 + (e1 * e1 + e2 * e2) - dh * dh));
       if (std::fabs(dh) > height_step + tan_allowed * horizontal) return;
       label[q] = label::kGround;
-      queue[tail++] = q;
+      stack[tail++] = q;
       ++ground;
     };
-    // Right, up, left, down (columns wrap at 360 deg), in this order: the growth depends on it.
+    // Right, up, left, down (columns wrap at 360 deg).
     visit(col + 1 == cols ? p + 1 - cols : p + 1);
     if (p + cols < pixels) visit(p + cols);
     visit(col == 0 ? p + cols - 1 : p - 1);
