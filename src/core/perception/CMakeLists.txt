@@ -9,6 +9,7 @@ sightline_library(sightline_perception
     row_filler.cpp
     masked_gaussian_smoother.cpp
     xyz_planes.cpp
+    index_list.cpp
     normal_estimator.cpp
     ground_remover.cpp
     image_labeler.cpp

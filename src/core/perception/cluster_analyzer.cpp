@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sightline/perception/index_list.hpp"
+
 namespace sightline::perception {
 
 const char* to_string(RejectedBy reason) {
@@ -94,15 +96,11 @@ void ClusterAnalyzer::analyze(const RangeImage& image, const std::vector<std::in
     clusters[i] = Cluster{};
     clusters[i].moments.seed_col = seeds[i];
   }
-  // The labelled pixels in image order, listed without a branch per pixel: labelled and
-  // unlabelled pixels alternate irregularly, and a branch on it mispredicted in both passes.
-  const int pixels = static_cast<int>(image.pixels());
-  std::int32_t* listed = labelled_.data();
-  std::size_t count_labelled = 0;
-  for (int p = 0; p < pixels; ++p) {
-    listed[count_labelled] = p;
-    count_labelled += labels[p] > 0 ? 1 : 0;
-  }
+  // The labelled pixels in image order: labelled and unlabelled pixels alternate irregularly,
+  // and a branch on it mispredicted in both passes.
+  const std::int32_t* listed = labelled_.data();
+  const std::size_t count_labelled =
+      list_indices_above(labels.data(), image.pixels(), 0, 0, labelled_.data());
   // Pass 1: moments.
   for (std::size_t k = 0; k < count_labelled; ++k) {
     const int p = listed[k];

@@ -4,6 +4,7 @@
 
 #include "sightline/perception/fast_math.hpp"
 #include "sightline/perception/image_filters.hpp"
+#include "sightline/perception/index_list.hpp"
 
 namespace sightline::perception {
 
@@ -57,13 +58,9 @@ std::uint32_t RowFiller::fill(RangeImage& image) {
     find_gaps(image.range.data() + static_cast<std::size_t>(row) * cols, cols, row,
               options_.max_gap_rows, max_jump, last_valid_row_.data(), last_range_.data(),
               anchor_.data());
-    // The columns whose pixel closes a gap, listed without a branch per column (gaps come
-    // irregularly along a row: a branch on them mispredicted).
-    int gaps = 0;
-    for (int col = 0; col < cols; ++col) {
-      gap_cols_[gaps] = col;
-      gaps += anchor_[col] >= 0 ? 1 : 0;
-    }
+    // The columns whose pixel closes a gap (gaps come irregularly along a row).
+    const auto gaps = static_cast<int>(list_indices_above(
+        anchor_.data(), static_cast<std::size_t>(cols), -1, 0, gap_cols_.data()));
     for (int g = 0; g < gaps; ++g) {
       const int col = gap_cols_[g];
       const int last = anchor_[col];

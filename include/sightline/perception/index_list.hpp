@@ -1,0 +1,17 @@
+#pragma once
+// Lists the positions where an int32 array exceeds a threshold, without a branch per element.
+// Several stages walk only the pixels or columns that pass a test whose outcome is irregular
+// along a row; a branch per element there mispredicted.
+
+#include <cstddef>
+#include <cstdint>
+
+namespace sightline::perception {
+
+// Writes first + i for every i < n with values[i] > threshold to out, in increasing order, and
+// returns how many. `out` must hold n entries: past the returned count they are scratch.
+std::size_t list_indices_above(const std::int32_t* __restrict values, std::size_t n,
+                               std::int32_t threshold, std::int32_t first,
+                               std::int32_t* __restrict out);
+
+}  // namespace sightline::perception

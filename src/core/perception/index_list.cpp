@@ -1,0 +1,74 @@
+#include "sightline/perception/index_list.hpp"
+
+#include "sightline/perception/fast_math.hpp"
+
+#if SIGHTLINE_X86_CLONES
+#include <immintrin.h>
+#endif
+
+namespace sightline::perception {
+namespace {
+
+using Lister = std::size_t (*)(const std::int32_t* __restrict, std::size_t, std::int32_t,
+                               std::int32_t, std::int32_t* __restrict);
+
+// Every position is stored, and the count only advances past the ones that pass: a store and
+// an add per element, with the count a chain through the loop (about 2 cycles an element).
+std::size_t list_scalar(const std::int32_t* __restrict values, std::size_t n,
+                        std::int32_t threshold, std::int32_t first,
+                        std::int32_t* __restrict out) {
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    out[count] = first + static_cast<std::int32_t>(i);
+    count += values[i] > threshold ? 1 : 0;
+  }
+  return count;
+}
+
+#if SIGHTLINE_X86_CLONES
+// 16 elements a step: compare into a mask, compress the passing positions to the front of a
+// register, store all 16 lanes at the count (the ones past it are overwritten by the next step
+// or are scratch; they stay below i + 16 <= n). The register form of vpcompressd: the memory
+// form is microcoded and slow on AMD Zen 4.
+[[gnu::target("arch=x86-64-v4")]] std::size_t list_avx512(const std::int32_t* __restrict values,
+                                                          std::size_t n, std::int32_t threshold,
+                                                          std::int32_t first,
+                                                          std::int32_t* __restrict out) {
+  const __m512i limit = _mm512_set1_epi32(threshold);
+  __m512i position = _mm512_add_epi32(
+      _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
+      _mm512_set1_epi32(first));
+  const __m512i step = _mm512_set1_epi32(16);
+  std::size_t count = 0;
+  std::size_t i = 0;
+  for (; i + 16 <= n; i += 16) {
+    const __mmask16 pass = _mm512_cmpgt_epi32_mask(_mm512_loadu_si512(values + i), limit);
+    _mm512_storeu_si512(out + count, _mm512_maskz_compress_epi32(pass, position));
+    count += static_cast<std::size_t>(__builtin_popcount(pass));
+    position = _mm512_add_epi32(position, step);
+  }
+  return count + list_scalar(values + i, n - i, threshold, first + static_cast<std::int32_t>(i),
+                             out + count);
+}
+#endif
+
+Lister pick_lister() {
+#if SIGHTLINE_X86_CLONES
+  __builtin_cpu_init();  // (this runs during static initialisation, before main)
+  if (__builtin_cpu_supports("x86-64-v4")) return list_avx512;
+#endif
+  return list_scalar;
+}
+
+// Chosen once at load time: no lock or check on the frame path.
+const Lister kLister = pick_lister();
+
+}  // namespace
+
+std::size_t list_indices_above(const std::int32_t* __restrict values, std::size_t n,
+                               std::int32_t threshold, std::int32_t first,
+                               std::int32_t* __restrict out) {
+  return kLister(values, n, threshold, first, out);
+}
+
+}  // namespace sightline::perception
