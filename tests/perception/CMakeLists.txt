@@ -16,6 +16,9 @@ sightline_test(perception_pipeline_test
 sightline_test(perception_retune_test
   SOURCES retune_test.cpp
   LIBS sightline::sightline_perception)
+sightline_test(perception_index_list_test
+  SOURCES index_list_test.cpp
+  LIBS sightline::sightline_perception)
 sightline_test(perception_cluster_filters_test
   SOURCES cluster_filters_test.cpp
   LIBS sightline::sightline_perception)

@@ -15,8 +15,7 @@ using Lister = std::size_t (*)(const std::int32_t* __restrict, std::size_t, std:
 // Every position is stored, and the count only advances past the ones that pass: a store and
 // an add per element, with the count a chain through the loop (about 2 cycles an element).
 std::size_t list_scalar(const std::int32_t* __restrict values, std::size_t n,
-                        std::int32_t threshold, std::int32_t first,
-                        std::int32_t* __restrict out) {
+                        std::int32_t threshold, std::int32_t first, std::int32_t* __restrict out) {
   std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     out[count] = first + static_cast<std::int32_t>(i);
@@ -35,9 +34,9 @@ std::size_t list_scalar(const std::int32_t* __restrict values, std::size_t n,
                                                           std::int32_t first,
                                                           std::int32_t* __restrict out) {
   const __m512i limit = _mm512_set1_epi32(threshold);
-  __m512i position = _mm512_add_epi32(
-      _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
-      _mm512_set1_epi32(first));
+  __m512i position =
+      _mm512_add_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
+                       _mm512_set1_epi32(first));
   const __m512i step = _mm512_set1_epi32(16);
   std::size_t count = 0;
   std::size_t i = 0;

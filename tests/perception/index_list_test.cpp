@@ -1,0 +1,57 @@
+#include "sightline/perception/index_list.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace sightline::perception {
+namespace {
+
+std::vector<std::int32_t> reference(const std::vector<std::int32_t>& values, std::int32_t threshold,
+                                    std::int32_t first) {
+  std::vector<std::int32_t> out;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    if (values[i] > threshold) out.push_back(first + static_cast<std::int32_t>(i));
+  }
+  return out;
+}
+
+std::vector<std::int32_t> listed(const std::vector<std::int32_t>& values, std::int32_t threshold,
+                                 std::int32_t first) {
+  std::vector<std::int32_t> out(values.size(), -7);
+  const std::size_t n =
+      list_indices_above(values.data(), values.size(), threshold, first, out.data());
+  out.resize(n);
+  return out;
+}
+
+TEST(IndexList, HandMadeRowListsThePassingPositionsFromFirst) {
+  const std::vector<std::int32_t> values = {-1, 0, 3, -5, 2, 2, -1, 9, 0, 1};
+  EXPECT_EQ(listed(values, -1, 100),
+            (std::vector<std::int32_t>{101, 102, 104, 105, 107, 108, 109}));
+  EXPECT_EQ(listed(values, 0, 0), (std::vector<std::int32_t>{2, 4, 5, 7, 9}));
+  EXPECT_TRUE(listed(values, 9, 0).empty());
+  EXPECT_TRUE(listed({}, 0, 0).empty());
+}
+
+// Every length from 0 to 70 (whole 16-element steps, and tails of every size after them), at
+// densities from none to all, against the obvious loop.
+TEST(IndexList, EveryLengthAndDensityMatchesTheObviousLoop) {
+  std::mt19937 rng(5);
+  for (std::size_t n = 0; n <= 70; ++n) {
+    for (const int percent : {0, 3, 50, 97, 100}) {
+      std::vector<std::int32_t> values(n);
+      for (auto& v : values) {
+        v = static_cast<int>(rng() % 100) < percent ? static_cast<std::int32_t>(rng() % 5 + 1)
+                                                    : -static_cast<std::int32_t>(rng() % 5);
+      }
+      EXPECT_EQ(listed(values, 0, 17), reference(values, 0, 17))
+          << "n " << n << ", " << percent << " % passing";
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sightline::perception
