@@ -34,7 +34,7 @@ class GroundRemover {
   // One row of the partner search, for the CPU's vector width (see ground_remover.cpp).
   using PartnerSearch = bool (*)(const float* __restrict, const float* const* __restrict, int, int,
                                  float, std::int32_t* __restrict, float* __restrict,
-                                 float* __restrict, float* __restrict);
+                                 float* __restrict, float* __restrict, std::int32_t* __restrict);
   GroundRemover(const ProjectionOptions& projection, const GroundOptions& options);
   // New thresholds; savitzky_golay_window must be the constructor's (its kernel is precomputed),
   // and max_baseline_rows is capped at the constructor's (it sizes the partner search's ring).
@@ -49,7 +49,9 @@ class GroundRemover {
   const std::vector<float>& inclination() const { return smoothed_; }
   std::size_t memory_bytes() const {
     return (raw_.size() + smoothed_.size() + row_d_.size() + planes_.size()) * sizeof(float) +
-           (partner_.size() + offset_.size() + stack_.size()) * sizeof(std::int32_t);
+           (partner_.size() + offset_.size() + unmatched_at_.size() + lone_cols_.size() +
+            stack_.size()) *
+               sizeof(std::int32_t);
   }
 
  private:
@@ -74,6 +76,8 @@ class GroundRemover {
   // its partner (0: none below); the last max_baseline_rows + 1 rows as x, y, z arrays (x NaN where
   // there is no measurement).
   std::vector<std::int32_t> offset_;
+  std::vector<std::int32_t> unmatched_at_;  // per column 1: a valid pixel with no partner below
+  std::vector<std::int32_t> lone_cols_;     // the columns where unmatched_at_ is 1
   std::vector<float> planes_;
   std::vector<std::int32_t> stack_;  // the growth's pixels still to visit, one slot per pixel
   PartnerSearch search_partners_;

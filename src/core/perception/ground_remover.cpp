@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "sightline/perception/fast_math.hpp"
+#include "sightline/perception/index_list.hpp"
 
 #if SIGHTLINE_X86_CLONES
 #include <immintrin.h>
@@ -76,6 +77,8 @@ GroundRemover::GroundRemover(const ProjectionOptions& projection, const GroundOp
       partner_(raw_.size()),
       row_d_(3 * static_cast<std::size_t>(strip_stride(projection.cols))),
       offset_(static_cast<std::size_t>(strip_stride(projection.cols))),
+      unmatched_at_(offset_.size()),
+      lone_cols_(static_cast<std::size_t>(projection.cols)),
       planes_(3 * static_cast<std::size_t>(ring_rows_) * strip_stride(projection.cols), kNaN),
       stack_(raw_.size()),
       search_partners_(pick_partner_search()) {
@@ -193,14 +196,13 @@ struct Avx512AnyLane {
 // no measurement), the nearest valid pixel below at least the baseline away, else the farthest
 // valid one within `reach` rows: offset[i] its row offset (0: none), d its x - x_below.
 // below[k - 1] is the row k below, in the same layout. The distance is summed as Eigen's
-// squaredNorm sums it (d0^2 + (d1^2 + d2^2)). Returns whether some valid pixel found none.
+// squaredNorm sums it (d0^2 + (d1^2 + d2^2)). unmatched_at[i] is 1 where a valid pixel found none,
+// else 0; returns whether there is one.
 template <int L, class AnyLane>
-[[gnu::always_inline]] inline bool search_strips(const float* __restrict row,
-                                                 const float* const* __restrict below, int reach,
-                                                 int stride, float min_base2,
-                                                 std::int32_t* __restrict offset,
-                                                 float* __restrict dx, float* __restrict dy,
-                                                 float* __restrict dz) {
+[[gnu::always_inline]] inline bool search_strips(
+    const float* __restrict row, const float* const* __restrict below, int reach, int stride,
+    float min_base2, std::int32_t* __restrict offset, float* __restrict dx, float* __restrict dy,
+    float* __restrict dz, std::int32_t* __restrict unmatched_at) {
   using F = typename Lanes<L>::F;
   using I = typename Lanes<L>::I;
   const F zero = {};
@@ -230,7 +232,9 @@ template <int L, class AnyLane>
       const I far = e0 * e0 + (e1 * e1 + e2 * e2) >= base2;
       pending &= ~(take & far);
     }
-    unmatched |= valid & (found == I{});
+    const I none = valid & (found == I{});
+    unmatched |= none;
+    store_lanes(-none, unmatched_at + s);
     store_lanes(found, offset + s);
     store_lanes(ex, dx + s);
     store_lanes(ey, dy + s);
@@ -242,8 +246,9 @@ template <int L, class AnyLane>
 #define SIGHTLINE_PARTNER_SEARCH_ARGS                                                       \
   const float *__restrict row, const float *const *__restrict below, int reach, int stride, \
       float min_base2, std::int32_t *__restrict offset, float *__restrict dx,               \
-      float *__restrict dy, float *__restrict dz
-#define SIGHTLINE_PARTNER_SEARCH_CALL row, below, reach, stride, min_base2, offset, dx, dy, dz
+      float *__restrict dy, float *__restrict dz, std::int32_t *__restrict unmatched_at
+#define SIGHTLINE_PARTNER_SEARCH_CALL \
+  row, below, reach, stride, min_base2, offset, dx, dy, dz, unmatched_at
 
 bool search_partners_8(SIGHTLINE_PARTNER_SEARCH_ARGS) {
   return search_strips<8, ShuffleAnyLane<8>>(SIGHTLINE_PARTNER_SEARCH_CALL);
@@ -317,13 +322,18 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
     const int reach = std::min(max_rows, row);
     for (int k = 1; k <= reach; ++k) below[k - 1] = slot(row - k);
     std::int32_t* partner = partner_.data() + base;
-    const bool unmatched =
-        search_partners_(planes, below, reach, stride, min_base2, offset, dx, dy, dz);
+    const bool unmatched = search_partners_(planes, below, reach, stride, min_base2, offset, dx, dy,
+                                            dz, unmatched_at_.data());
     partner_row(offset, static_cast<int>(base), cols, partner);
-    for (int col = 0; unmatched && col < cols; ++col) {
-      if (offset[col] > 0 || !(range[base + col] > 0.0F)) continue;
-      // The lowest rows (nothing valid below within reach): measure against the rows above,
-      // the nearest at least the baseline away, else the farthest valid one.
+    // The pixels that found nothing valid below within reach (the lowest rows, and the first
+    // rows above a wide gap): measured against the rows above instead, the nearest at least the
+    // baseline away, else the farthest valid one.
+    const std::size_t lone =
+        unmatched ? list_indices_above(unmatched_at_.data(), static_cast<std::size_t>(cols), 0, 0,
+                                       lone_cols_.data())
+                  : 0;
+    for (std::size_t i = 0; i < lone; ++i) {
+      const int col = lone_cols_[i];
       const int p = static_cast<int>(base) + col;
       const float* x = xyz + 3 * static_cast<std::size_t>(p);
       for (int k = 1; k <= max_rows && row + k < rows; ++k) {
