@@ -50,7 +50,7 @@ class GroundRemover {
   std::size_t memory_bytes() const {
     return (raw_.size() + smoothed_.size() + row_d_.size() + planes_.size()) * sizeof(float) +
            (partner_.size() + offset_.size() + unmatched_at_.size() + lone_cols_.size() +
-            stack_.size()) *
+            stack_.size() + seen_.size() + is_seed_.size()) *
                sizeof(std::int32_t);
   }
 
@@ -80,6 +80,9 @@ class GroundRemover {
   std::vector<std::int32_t> lone_cols_;     // the columns where unmatched_at_ is 1
   std::vector<float> planes_;
   std::vector<std::int32_t> stack_;  // the growth's pixels still to visit, one slot per pixel
+  // The seed search, per column: valid pixels seen from the bottom, whether this row's is a seed.
+  std::vector<std::int32_t> seen_;
+  std::vector<std::int32_t> is_seed_;
   PartnerSearch search_partners_;
   float coefficients_[9] = {};
   int half_window_ = 0;

@@ -81,6 +81,8 @@ GroundRemover::GroundRemover(const ProjectionOptions& projection, const GroundOp
       lone_cols_(static_cast<std::size_t>(projection.cols)),
       planes_(3 * static_cast<std::size_t>(ring_rows_) * strip_stride(projection.cols), kNaN),
       stack_(raw_.size()),
+      seen_(static_cast<std::size_t>(projection.cols)),
+      is_seed_(seen_.size()),
       search_partners_(pick_partner_search()) {
   savitzky_golay(options.savitzky_golay_window, coefficients_, half_window_);
 }
@@ -287,6 +289,25 @@ GroundRemover::PartnerSearch pick_partner_search() {
   }
 }
 
+// One row of the seed search (vectorised): is_seed[col] = 1 where the pixel is valid, flatter
+// than `start` and its column has seen fewer than seed_rows valid pixels below, else 0; every
+// valid pixel counts toward its column's seen[col]. Returns the columns still short of
+// seed_rows.
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES int seed_row(const float* __restrict range,
+                                                       const float* __restrict smoothed, int cols,
+                                                       int seed_rows, float start,
+                                                       std::int32_t* __restrict seen,
+                                                       std::int32_t* __restrict is_seed) {
+  int short_columns = 0;
+  for (int col = 0; col < cols; ++col) {
+    const bool counts = range[col] > 0.0F && seen[col] < seed_rows;
+    is_seed[col] = counts && smoothed[col] < start ? 1 : 0;  // (false for NaN)
+    seen[col] += counts ? 1 : 0;
+    short_columns += seen[col] < seed_rows ? 1 : 0;
+  }
+  return short_columns;
+}
+
 // partner[i] = the pixel `offset[i]` rows below pixel first + i, or -1 (vectorised).
 [[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void partner_row(const std::int32_t* __restrict offset,
                                                            int first, int cols,
@@ -391,21 +412,19 @@ std::uint32_t GroundRemover::remove(const RangeImage& image, const Eigen::Vector
   // neighbours), and depth first visits pixels near the last ones, which is faster.
   std::int32_t* stack = stack_.data();
   std::size_t tail = 0;
-  // Seeds: flat pixels among the lowest valid rows of every column.
-  for (int col = 0; col < cols; ++col) {
-    int seen = 0;
-    for (int row = 0; row < rows && seen < options_.seed_rows; ++row) {
-      const int p = row * cols + col;
-      if (!image.valid(p)) continue;
-      ++seen;
-      const float a = smoothed_[p];
-      if (!std::isnan(a) && a < start && labels[p] == label::kNone) {
-        labels[p] = label::kGround;
-        stack[tail++] = p;
-        ++ground;
-      }
-    }
+  // Seeds: flat pixels among the lowest seed_rows valid rows of every column, found row by row
+  // (a walk up each column missed the cache at every pixel) until no column needs more.
+  std::fill(seen_.begin(), seen_.end(), 0);
+  for (int row = 0, short_columns = cols; row < rows && short_columns > 0; ++row) {
+    const int first = row * cols;
+    short_columns = seed_row(image.range.data() + first, smoothed_.data() + first, cols,
+                             options_.seed_rows, start, seen_.data(), is_seed_.data());
+    const std::size_t seeds =
+        list_indices_above(is_seed_.data(), static_cast<std::size_t>(cols), 0, first, stack + tail);
+    for (std::size_t i = tail; i < tail + seeds; ++i) labels[stack[i]] = label::kGround;
+    tail += seeds;
   }
+  ground = static_cast<std::uint32_t>(tail);
   const float* xyz = image.xyz.data()->data();
   const float* smoothed = smoothed_.data();
   const float u0 = up.x();
