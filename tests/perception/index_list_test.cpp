@@ -9,20 +9,24 @@
 namespace sightline::perception {
 namespace {
 
+// With `equal`, the positions where values[i] == threshold.
 std::vector<std::int32_t> reference(const std::vector<std::int32_t>& values, std::int32_t threshold,
-                                    std::int32_t first) {
+                                    std::int32_t first, bool equal = false) {
   std::vector<std::int32_t> out;
   for (std::size_t i = 0; i < values.size(); ++i) {
-    if (values[i] > threshold) out.push_back(first + static_cast<std::int32_t>(i));
+    if (equal ? values[i] == threshold : values[i] > threshold) {
+      out.push_back(first + static_cast<std::int32_t>(i));
+    }
   }
   return out;
 }
 
 std::vector<std::int32_t> listed(const std::vector<std::int32_t>& values, std::int32_t threshold,
-                                 std::int32_t first) {
+                                 std::int32_t first, bool equal = false) {
   std::vector<std::int32_t> out(values.size(), -7);
   const std::size_t n =
-      list_indices_above(values.data(), values.size(), threshold, first, out.data());
+      equal ? list_indices_equal(values.data(), values.size(), threshold, first, out.data())
+            : list_indices_above(values.data(), values.size(), threshold, first, out.data());
   out.resize(n);
   return out;
 }
@@ -34,6 +38,8 @@ TEST(IndexList, HandMadeRowListsThePassingPositionsFromFirst) {
   EXPECT_EQ(listed(values, 0, 0), (std::vector<std::int32_t>{2, 4, 5, 7, 9}));
   EXPECT_TRUE(listed(values, 9, 0).empty());
   EXPECT_TRUE(listed({}, 0, 0).empty());
+  EXPECT_EQ(listed(values, 2, 0, true), (std::vector<std::int32_t>{4, 5}));
+  EXPECT_EQ(listed(values, 0, 3, true), (std::vector<std::int32_t>{4, 11}));
 }
 
 // Every length from 0 to 70 (whole 16-element steps, and tails of every size after them), at
@@ -49,6 +55,8 @@ TEST(IndexList, EveryLengthAndDensityMatchesTheObviousLoop) {
       }
       EXPECT_EQ(listed(values, 0, 17), reference(values, 0, 17))
           << "n " << n << ", " << percent << " % passing";
+      EXPECT_EQ(listed(values, 0, 17, true), reference(values, 0, 17, true))
+          << "n " << n << ", " << percent << " % not passing, == 0";
     }
   }
 }

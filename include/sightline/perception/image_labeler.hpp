@@ -44,6 +44,7 @@ class ImageLabeler {
   float col_ratio_ = 0.0F;               // ... across a column step
   std::vector<std::int32_t> component_;  // pixels of the component being grown
   std::vector<std::int32_t> seed_cols_;
+  std::vector<std::int32_t> unlabelled_;  // the scanned row's unlabelled pixels
 };
 
 }  // namespace sightline::perception

@@ -1,5 +1,6 @@
 #pragma once
-// Lists the positions where an int32 array exceeds a threshold, without a branch per element.
+// Lists the positions where an int32 array exceeds a threshold or equals a value, without a
+// branch per element.
 // Several stages walk only the pixels or columns that pass a test whose outcome is irregular
 // along a row; a branch per element there mispredicted.
 
@@ -12,6 +13,11 @@ namespace sightline::perception {
 // returns how many. `out` must hold n entries: past the returned count they are scratch.
 std::size_t list_indices_above(const std::int32_t* __restrict values, std::size_t n,
                                std::int32_t threshold, std::int32_t first,
+                               std::int32_t* __restrict out);
+
+// The same for values[i] == value.
+std::size_t list_indices_equal(const std::int32_t* __restrict values, std::size_t n,
+                               std::int32_t value, std::int32_t first,
                                std::int32_t* __restrict out);
 
 }  // namespace sightline::perception

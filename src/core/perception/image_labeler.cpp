@@ -2,10 +2,28 @@
 
 #include <cmath>
 
+#include "sightline/perception/fast_math.hpp"
+#include "sightline/perception/index_list.hpp"
+
 namespace sightline::perception {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+
+// Every unlabelled pixel not brighter than i_min becomes background (vectorised); returns how
+// many. Algorithm 1 labels such a pixel background when a component's BFS reaches it or when
+// the seed scan does, whichever comes first: either way it is background in the end, and no
+// component grows through it, so doing it first changes nothing but the branches.
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES std::uint32_t mark_dark_background(
+    const float* __restrict intensity, std::size_t n, float i_min, std::int32_t* __restrict out) {
+  std::uint32_t dark = 0;
+  for (std::size_t p = 0; p < n; ++p) {
+    const bool background = out[p] == label::kNone && !(intensity[p] > i_min);
+    out[p] = background ? label::kBackground : out[p];
+    dark += background ? 1 : 0;
+  }
+  return dark;
+}
 
 float ratio_threshold(double alpha_rad, double beta_min_rad) {
   const double t = std::tan(beta_min_rad);
@@ -17,7 +35,8 @@ float ratio_threshold(double alpha_rad, double beta_min_rad) {
 ImageLabeler::ImageLabeler(const ProjectionOptions& projection, const LabelOptions& options)
     : options_(options),
       component_(static_cast<std::size_t>(projection.rows) * projection.cols),
-      seed_cols_(options.max_clusters) {
+      seed_cols_(options.max_clusters),
+      unlabelled_(static_cast<std::size_t>(projection.cols)) {
   retune(projection, options);
 }
 
@@ -45,64 +64,65 @@ LabelCounters ImageLabeler::label(const RangeImage& image, std::vector<std::int3
   std::int32_t* out = labels.data();
   std::int32_t* comp = component_.data();
 
-  for (int seed = 0; seed < rows * cols; ++seed) {
-    if (out[seed] != label::kNone) continue;
-    if (use_intensity && !(intensity[seed] > i_min)) {
-      out[seed] = label::kBackground;
-      ++counters.background;
-      continue;
-    }
-    const std::int32_t id = next_id <= capacity ? next_id : label::kOverflow;
-    out[seed] = id;
-    // The component array doubles as the BFS queue: each pixel enters once, as (row << 16 | col)
-    // (a pixel index would need a division per pixel to find its row, on the BFS's critical
-    // path; docs/benchmarks.md, "Session 5"). The config caps rows at 2048 and cols at 8192.
-    std::size_t head = 0;
-    std::size_t tail = 0;
-    comp[tail++] = (seed / cols) << 16 | (seed % cols);
-    while (head < tail) {
-      const int row = comp[head] >> 16;
-      const int col = comp[head] & 0xFFFF;
-      ++head;
-      const int p = row * cols + col;
-      const float rp = range[p];
-      const float ip = intensity[p];
-      const int neighbour[4] = {
-          row * cols + (col + 1 == cols ? 0 : col + 1), row + 1 < rows ? p + cols : -1,
-          row * cols + (col == 0 ? cols - 1 : col - 1), row > 0 ? p - cols : -1};
-      for (int k = 0; k < 4; ++k) {
-        const int q = neighbour[k];
-        if (q < 0 || out[q] != label::kNone) continue;
-        const float rq = range[q];
-        const float d1 = rp > rq ? rp : rq;
-        const float d2 = rp > rq ? rq : rp;
-        const float ratio = (k & 1) ? row_ratio_ : col_ratio_;
-        if (!(d2 > ratio * d1)) continue;  // beta <= beta_min: an edge between objects
-        if (use_intensity) {
-          if (!(intensity[q] > i_min)) {
-            out[q] = label::kBackground;
-            ++counters.background;
-            continue;
-          }
-          if (!(std::fabs(intensity[q] - ip) < i_jump)) continue;
+  if (use_intensity) {
+    counters.background = mark_dark_background(intensity, image.pixels(), i_min, out);
+  }
+  // Seeds in image order (the order decides the ids): each row's unlabelled pixels are listed
+  // when the scan reaches the row, which skips ground, empty and background pixels without a
+  // branch each; a listed pixel that a component of this row took in the meantime is skipped.
+  for (int row = 0; row < rows; ++row) {
+    const std::size_t unlabelled = list_indices_equal(out + static_cast<std::size_t>(row) * cols,
+                                                      static_cast<std::size_t>(cols), label::kNone,
+                                                      row * cols, unlabelled_.data());
+    for (std::size_t u = 0; u < unlabelled; ++u) {
+      const int seed = unlabelled_[u];
+      if (out[seed] != label::kNone) continue;
+      const std::int32_t id = next_id <= capacity ? next_id : label::kOverflow;
+      out[seed] = id;
+      // The component array doubles as the BFS queue: each pixel enters once, as (row << 16 | col)
+      // (a pixel index would need a division per pixel to find its row, on the BFS's critical
+      // path; docs/benchmarks.md, "Session 5"). The config caps rows at 2048 and cols at 8192.
+      std::size_t head = 0;
+      std::size_t tail = 0;
+      comp[tail++] = (seed / cols) << 16 | (seed % cols);
+      while (head < tail) {
+        const int row = comp[head] >> 16;
+        const int col = comp[head] & 0xFFFF;
+        ++head;
+        const int p = row * cols + col;
+        const float rp = range[p];
+        const float ip = intensity[p];
+        const int neighbour[4] = {
+            row * cols + (col + 1 == cols ? 0 : col + 1), row + 1 < rows ? p + cols : -1,
+            row * cols + (col == 0 ? cols - 1 : col - 1), row > 0 ? p - cols : -1};
+        for (int k = 0; k < 4; ++k) {
+          const int q = neighbour[k];
+          if (q < 0 || out[q] != label::kNone) continue;
+          const float rq = range[q];
+          const float d1 = rp > rq ? rp : rq;
+          const float d2 = rp > rq ? rq : rp;
+          const float ratio = (k & 1) ? row_ratio_ : col_ratio_;
+          if (!(d2 > ratio * d1)) continue;  // beta <= beta_min: an edge between objects
+          // (A dark neighbour is background already: mark_dark_background.)
+          if (use_intensity && !(std::fabs(intensity[q] - ip) < i_jump)) continue;
+          out[q] = id;
+          const int q_row = (k & 1) ? (k == 1 ? row + 1 : row - 1) : row;
+          const int q_col = (k & 1) ? col : q - row * cols;
+          comp[tail++] = q_row << 16 | q_col;
         }
-        out[q] = id;
-        const int q_row = (k & 1) ? (k == 1 ? row + 1 : row - 1) : row;
-        const int q_col = (k & 1) ? col : q - row * cols;
-        comp[tail++] = q_row << 16 | q_col;
       }
-    }
-    if (tail < options_.min_cluster_points) {
-      for (std::size_t i = 0; i < tail; ++i) {
-        out[(comp[i] >> 16) * cols + (comp[i] & 0xFFFF)] = label::kSpeckle;
+      if (tail < options_.min_cluster_points) {
+        for (std::size_t i = 0; i < tail; ++i) {
+          out[(comp[i] >> 16) * cols + (comp[i] & 0xFFFF)] = label::kSpeckle;
+        }
+        ++counters.speckles;
+      } else if (id == label::kOverflow) {
+        ++counters.overflowed;
+      } else {
+        seed_cols_[id - 1] = seed % cols;
+        ++counters.clusters;
+        ++next_id;
       }
-      ++counters.speckles;
-    } else if (id == label::kOverflow) {
-      ++counters.overflowed;
-    } else {
-      seed_cols_[id - 1] = seed % cols;
-      ++counters.clusters;
-      ++next_id;
     }
   }
   return counters;

@@ -12,14 +12,33 @@ namespace {
 using Lister = std::size_t (*)(const std::int32_t* __restrict, std::size_t, std::int32_t,
                                std::int32_t, std::int32_t* __restrict);
 
+struct Above {
+  static bool pass(std::int32_t v, std::int32_t reference) { return v > reference; }
+#if SIGHTLINE_X86_CLONES
+  [[gnu::target("arch=x86-64-v4")]] static __mmask16 pass(__m512i v, __m512i reference) {
+    return _mm512_cmpgt_epi32_mask(v, reference);
+  }
+#endif
+};
+
+struct Equal {
+  static bool pass(std::int32_t v, std::int32_t reference) { return v == reference; }
+#if SIGHTLINE_X86_CLONES
+  [[gnu::target("arch=x86-64-v4")]] static __mmask16 pass(__m512i v, __m512i reference) {
+    return _mm512_cmpeq_epi32_mask(v, reference);
+  }
+#endif
+};
+
 // Every position is stored, and the count only advances past the ones that pass: a store and
 // an add per element, with the count a chain through the loop (about 2 cycles an element).
+template <class Test>
 std::size_t list_scalar(const std::int32_t* __restrict values, std::size_t n,
-                        std::int32_t threshold, std::int32_t first, std::int32_t* __restrict out) {
+                        std::int32_t reference, std::int32_t first, std::int32_t* __restrict out) {
   std::size_t count = 0;
   for (std::size_t i = 0; i < n; ++i) {
     out[count] = first + static_cast<std::int32_t>(i);
-    count += values[i] > threshold ? 1 : 0;
+    count += Test::pass(values[i], reference) ? 1 : 0;
   }
   return count;
 }
@@ -29,11 +48,12 @@ std::size_t list_scalar(const std::int32_t* __restrict values, std::size_t n,
 // register, store all 16 lanes at the count (the ones past it are overwritten by the next step
 // or are scratch; they stay below i + 16 <= n). The register form of vpcompressd: the memory
 // form is microcoded and slow on AMD Zen 4.
+template <class Test>
 [[gnu::target("arch=x86-64-v4")]] std::size_t list_avx512(const std::int32_t* __restrict values,
-                                                          std::size_t n, std::int32_t threshold,
+                                                          std::size_t n, std::int32_t reference,
                                                           std::int32_t first,
                                                           std::int32_t* __restrict out) {
-  const __m512i limit = _mm512_set1_epi32(threshold);
+  const __m512i against = _mm512_set1_epi32(reference);
   __m512i position =
       _mm512_add_epi32(_mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15),
                        _mm512_set1_epi32(first));
@@ -41,33 +61,41 @@ std::size_t list_scalar(const std::int32_t* __restrict values, std::size_t n,
   std::size_t count = 0;
   std::size_t i = 0;
   for (; i + 16 <= n; i += 16) {
-    const __mmask16 pass = _mm512_cmpgt_epi32_mask(_mm512_loadu_si512(values + i), limit);
+    const __mmask16 pass = Test::pass(_mm512_loadu_si512(values + i), against);
     _mm512_storeu_si512(out + count, _mm512_maskz_compress_epi32(pass, position));
     count += static_cast<std::size_t>(__builtin_popcount(pass));
     position = _mm512_add_epi32(position, step);
   }
-  return count + list_scalar(values + i, n - i, threshold, first + static_cast<std::int32_t>(i),
-                             out + count);
+  return count + list_scalar<Test>(values + i, n - i, reference,
+                                   first + static_cast<std::int32_t>(i), out + count);
 }
 #endif
 
+template <class Test>
 Lister pick_lister() {
 #if SIGHTLINE_X86_CLONES
   __builtin_cpu_init();  // (this runs during static initialisation, before main)
-  if (__builtin_cpu_supports("x86-64-v4")) return list_avx512;
+  if (__builtin_cpu_supports("x86-64-v4")) return list_avx512<Test>;
 #endif
-  return list_scalar;
+  return list_scalar<Test>;
 }
 
 // Chosen once at load time: no lock or check on the frame path.
-const Lister kLister = pick_lister();
+const Lister kListAbove = pick_lister<Above>();
+const Lister kListEqual = pick_lister<Equal>();
 
 }  // namespace
 
 std::size_t list_indices_above(const std::int32_t* __restrict values, std::size_t n,
                                std::int32_t threshold, std::int32_t first,
                                std::int32_t* __restrict out) {
-  return kLister(values, n, threshold, first, out);
+  return kListAbove(values, n, threshold, first, out);
+}
+
+std::size_t list_indices_equal(const std::int32_t* __restrict values, std::size_t n,
+                               std::int32_t value, std::int32_t first,
+                               std::int32_t* __restrict out) {
+  return kListEqual(values, n, value, first, out);
 }
 
 }  // namespace sightline::perception
