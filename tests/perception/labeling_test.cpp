@@ -1,6 +1,7 @@
 // Algorithm 1 on constructed scenes with known answers.
 #include <gtest/gtest.h>
 
+#include <deque>
 #include <map>
 #include <set>
 
@@ -142,6 +143,139 @@ TEST(Labeling, ColumnWrapJoinsAClusterSplitAtZeroDegrees) {
     last_col |= l.surface[l.image.at(row, l.image.cols - 1)] == 100;
   }
   EXPECT_TRUE(first_col && last_col);  // the box really is split by the seam
+}
+
+// Algorithm 1 written plainly (seed scan in image order, each component grown by a BFS queue,
+// a dark neighbour past the depth test made background on the spot): what the labeler must
+// reproduce exactly, ids and counters included, however it is made faster.
+LabelCounters plain_algorithm_1(const RangeImage& image, const LabelOptions& o, float row_ratio,
+                                float col_ratio, std::vector<std::int32_t>& out,
+                                std::vector<std::int32_t>& seed_cols) {
+  LabelCounters counters;
+  const int rows = image.rows;
+  const int cols = image.cols;
+  const bool intensity_on = o.mode != SegmentationMode::kDepth;
+  const auto dark = [&](int p) {
+    return !(image.intensity[p] > static_cast<float>(o.intensity_min));
+  };
+  std::int32_t next_id = 1;
+  for (int seed = 0; seed < rows * cols; ++seed) {
+    if (out[seed] != label::kNone) continue;
+    if (intensity_on && dark(seed)) {
+      out[seed] = label::kBackground;
+      ++counters.background;
+      continue;
+    }
+    const std::int32_t id =
+        next_id <= static_cast<std::int32_t>(o.max_clusters) ? next_id : label::kOverflow;
+    out[seed] = id;
+    std::vector<int> component{seed};
+    std::deque<int> queue{seed};
+    while (!queue.empty()) {
+      const int p = queue.front();
+      queue.pop_front();
+      const int row = p / cols;
+      const int col = p % cols;
+      const int right = row * cols + (col + 1) % cols;
+      const int left = row * cols + (col + cols - 1) % cols;
+      const std::pair<int, bool> neighbours[4] = {{right, false},
+                                                  {row + 1 < rows ? p + cols : -1, true},
+                                                  {left, false},
+                                                  {row > 0 ? p - cols : -1, true}};
+      for (const auto& [q, vertical] : neighbours) {
+        if (q < 0 || out[q] != label::kNone) continue;
+        const float d1 = std::max(image.range[p], image.range[q]);
+        const float d2 = std::min(image.range[p], image.range[q]);
+        if (!(d2 > (vertical ? row_ratio : col_ratio) * d1)) continue;
+        if (intensity_on) {
+          if (dark(q)) {
+            out[q] = label::kBackground;
+            ++counters.background;
+            continue;
+          }
+          if (!(std::fabs(image.intensity[q] - image.intensity[p]) <
+                static_cast<float>(o.intensity_jump))) {
+            continue;
+          }
+        }
+        out[q] = id;
+        component.push_back(q);
+        queue.push_back(q);
+      }
+    }
+    if (component.size() < o.min_cluster_points) {
+      for (const int p : component) out[p] = label::kSpeckle;
+      ++counters.speckles;
+    } else if (id == label::kOverflow) {
+      ++counters.overflowed;
+    } else {
+      seed_cols.push_back(seed % cols);
+      ++counters.clusters;
+      ++next_id;
+    }
+  }
+  return counters;
+}
+
+// A cluttered noisy scene whose intensities are scrambled per pixel (dark pixels inside objects,
+// jumps of more than I_n between neighbours), labelled in every mode and with a cluster cap
+// that overflows: the labeler and the plain algorithm agree on every pixel and every count.
+TEST(Labeling, MatchesAPlainAlgorithm1PixelForPixel) {
+  test::Scene scene = floor_scene();
+  scene.noise_m = 0.01;
+  scene.planes.push_back({Eigen::Vector3d(0, 2.5, 0), Eigen::Vector3d(0, -1, 0), 40.0F, 2});
+  scene.planes.push_back({Eigen::Vector3d(0, -2.5, 0), Eigen::Vector3d(0, 1, 0), 30.0F, 3});
+  for (int k = 0; k < 8; ++k) {
+    const double x = -6.0 + 1.6 * k;
+    scene.boxes.push_back({Eigen::Vector3d(x, 1.0 - 0.2 * k, -0.6),
+                           Eigen::Vector3d(x + 0.4, 1.5 - 0.2 * k, -0.6 + 0.1 * (k + 1)),
+                           static_cast<float>(20 + 20 * k)});
+  }
+  const ProjectionOptions o;
+  std::vector<int> truth;
+  const Cloud cloud = test::cast(scene, o, truth);
+  RangeImage image(o);
+  Projector(o).project(cloud.view(), image);
+  std::uint32_t h = 2166136261U;
+  for (std::size_t p = 0; p < image.pixels(); ++p) {
+    h = (h ^ static_cast<std::uint32_t>(p)) * 16777619U;
+    if (image.range[p] > 0.0F) image.intensity[p] += static_cast<float>(h % 71) - 30.0F;
+  }
+  std::vector<std::int32_t> ground(image.pixels());
+  GroundRemover(o, GroundOptions{}).remove(image, Eigen::Vector3f::UnitZ(), ground);
+  for (const SegmentationMode mode :
+       {SegmentationMode::kDepth, SegmentationMode::kDepthIntensity, SegmentationMode::kFull}) {
+    for (const std::uint32_t max_clusters : {2048U, 3U}) {
+      LabelOptions lo;
+      lo.mode = mode;
+      lo.max_clusters = max_clusters;
+      ImageLabeler labeler(o, lo);
+      std::vector<std::int32_t> fast = ground;
+      const LabelCounters got = labeler.label(image, fast);
+      std::vector<std::int32_t> plain = ground;
+      std::vector<std::int32_t> plain_seed_cols;
+      const LabelCounters want = plain_algorithm_1(image, lo, labeler.row_ratio(),
+                                                   labeler.col_ratio(), plain, plain_seed_cols);
+      SCOPED_TRACE(testing::Message()
+                   << "mode " << static_cast<int>(mode) << ", max_clusters " << max_clusters);
+      ASSERT_GT(want.clusters, 2U);
+      EXPECT_GT(want.speckles, 0U);
+      if (mode != SegmentationMode::kDepth) {
+        EXPECT_GT(want.background, 0U);
+      }
+      if (max_clusters == 3) {
+        EXPECT_GT(want.overflowed, 0U);
+      }
+      EXPECT_EQ(got.clusters, want.clusters);
+      EXPECT_EQ(got.background, want.background);
+      EXPECT_EQ(got.speckles, want.speckles);
+      EXPECT_EQ(got.overflowed, want.overflowed);
+      EXPECT_TRUE(fast == plain);
+      for (std::size_t i = 0; i < plain_seed_cols.size(); ++i) {
+        EXPECT_EQ(labeler.seed_cols()[i], plain_seed_cols[i]) << "cluster " << i + 1;
+      }
+    }
+  }
 }
 
 }  // namespace
