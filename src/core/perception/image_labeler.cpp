@@ -70,10 +70,10 @@ LabelCounters ImageLabeler::label(const RangeImage& image, std::vector<std::int3
   // Seeds in image order (the order decides the ids): each row's unlabelled pixels are listed
   // when the scan reaches the row, which skips ground, empty and background pixels without a
   // branch each; a listed pixel that a component of this row took in the meantime is skipped.
-  for (int row = 0; row < rows; ++row) {
-    const std::size_t unlabelled = list_indices_equal(out + static_cast<std::size_t>(row) * cols,
-                                                      static_cast<std::size_t>(cols), label::kNone,
-                                                      row * cols, unlabelled_.data());
+  for (int seed_row = 0; seed_row < rows; ++seed_row) {
+    const int first = seed_row * cols;
+    const std::size_t unlabelled = list_indices_equal(out + first, static_cast<std::size_t>(cols),
+                                                      label::kNone, first, unlabelled_.data());
     for (std::size_t u = 0; u < unlabelled; ++u) {
       const int seed = unlabelled_[u];
       if (out[seed] != label::kNone) continue;
@@ -84,7 +84,7 @@ LabelCounters ImageLabeler::label(const RangeImage& image, std::vector<std::int3
       // path; docs/benchmarks.md, "Session 5"). The config caps rows at 2048 and cols at 8192.
       std::size_t head = 0;
       std::size_t tail = 0;
-      comp[tail++] = (seed / cols) << 16 | (seed % cols);
+      comp[tail++] = seed_row << 16 | (seed - first);
       while (head < tail) {
         const int row = comp[head] >> 16;
         const int col = comp[head] & 0xFFFF;
@@ -119,7 +119,7 @@ LabelCounters ImageLabeler::label(const RangeImage& image, std::vector<std::int3
       } else if (id == label::kOverflow) {
         ++counters.overflowed;
       } else {
-        seed_cols_[id - 1] = seed % cols;
+        seed_cols_[id - 1] = seed - first;
         ++counters.clusters;
         ++next_id;
       }
