@@ -80,7 +80,8 @@ Lister pick_lister() {
   return list_scalar<Test>;
 }
 
-// Chosen once at load time: no lock or check on the frame path.
+// Chosen once, during static initialisation: no lock or check on the frame path. (No other
+// static initialiser runs a frame stage, so nothing calls these before they are set.)
 const Lister kListAbove = pick_lister<Above>();
 const Lister kListEqual = pick_lister<Equal>();
 
