@@ -319,11 +319,15 @@ TEST_F(SightlinedPtz, HeadUnpluggedMidRunIsReportedAndReconnected) {
   // Perception ran on while the head was away (frames at 2 Hz), and proposals were written.
   EXPECT_GE(frames_while_away, frames_at_unplug + 2) << text;
   EXPECT_GT(proposals_now(), 0U);
+  // Back: a later STATUS= reports the head available again, idle or already moving (a
+  // replay at live pace keeps it busy: under ASan every report after the reconnect once came
+  // while it moved), with the reconnect counted.
   bool status_unavailable = false, status_back = false;
   for (const std::string& s : statuses) {
     if (s.find("PTZ unavailable") != std::string::npos) status_unavailable = true;
-    if (status_unavailable && s.find("PTZ idle") != std::string::npos &&
-        s.find("1 reconnects") != std::string::npos) {
+    const bool available =
+        s.find("PTZ idle") != std::string::npos || s.find("PTZ moving") != std::string::npos;
+    if (status_unavailable && available && s.find("1 reconnects") != std::string::npos) {
       status_back = true;
     }
   }
