@@ -8,4 +8,9 @@ namespace sightline::perception {
 void deinterleave_xyz(const float* __restrict xyz, int n, float* __restrict x, float* __restrict y,
                       float* __restrict z);
 
+// The same, but x[i] is NaN where range[i] is not positive (no measurement): one plane less for
+// a stage that needs to know which pixels are valid.
+void deinterleave_xyz_masked(const float* __restrict xyz, const float* __restrict range, int n,
+                             float* __restrict x, float* __restrict y, float* __restrict z);
+
 }  // namespace sightline::perception

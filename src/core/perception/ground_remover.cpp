@@ -7,6 +7,7 @@
 
 #include "sightline/perception/fast_math.hpp"
 #include "sightline/perception/index_list.hpp"
+#include "sightline/perception/xyz_planes.hpp"
 
 #if SIGHTLINE_X86_CLONES
 #include <immintrin.h>
@@ -274,21 +275,6 @@ GroundRemover::PartnerSearch pick_partner_search() {
   return search_partners_8;
 }
 
-// x[i], y[i], z[i] of a row's interleaved xyz, x NaN where range[i] is not positive (vectorised).
-[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void masked_planes(const float* __restrict xyz,
-                                                             const float* __restrict range, int n,
-                                                             float* __restrict x,
-                                                             float* __restrict y,
-                                                             float* __restrict z) {
-  for (int i = 0; i < n; ++i) {
-    const float xi = xyz[3 * i];  // (loaded unconditionally: a load under the select does not
-                                  // vectorise)
-    x[i] = range[i] > 0.0F ? xi : kNaN;
-    y[i] = xyz[3 * i + 1];
-    z[i] = xyz[3 * i + 2];
-  }
-}
-
 // One row of the seed search (vectorised): is_seed[col] = 1 where the pixel is valid, flatter
 // than `start` and its column has seen fewer than seed_rows valid pixels below, else 0; every
 // valid pixel counts toward its column's seen[col]. Returns the columns still short of
@@ -339,7 +325,8 @@ void GroundRemover::compute_inclination(const RangeImage& image, const Eigen::Ve
   for (int row = 0; row < rows; ++row) {
     const std::size_t base = static_cast<std::size_t>(row) * cols;
     float* planes = slot(row);
-    masked_planes(xyz + 3 * base, range + base, cols, planes, planes + stride, planes + 2 * stride);
+    deinterleave_xyz_masked(xyz + 3 * base, range + base, cols, planes, planes + stride,
+                            planes + 2 * stride);
     const int reach = std::min(max_rows, row);
     for (int k = 1; k <= reach; ++k) below[k - 1] = slot(row - k);
     std::int32_t* partner = partner_.data() + base;
