@@ -155,21 +155,13 @@ template <class V, class T>
 
 // Whether any lane of a 0 / -1 mask is set. The partner search asks this once per row it looks
 // down, and the answer decides the loop's exit, so its latency is on the critical path.
-// Portable: log2(L) shuffles and ORs, a chain of 8 dependent instructions for 16 lanes.
-template <int L>
+// Portable (the 8-lane kernel of aarch64 and plain x86-64): 3 shuffles and ORs.
 struct ShuffleAnyLane {
-  [[gnu::always_inline]] static bool any(typename Lanes<L>::I m) {
-    using I = typename Lanes<L>::I;
-    if constexpr (L == 16) {
-      m |= __builtin_shuffle(m, I{8, 9, 10, 11, 12, 13, 14, 15, 0, 0, 0, 0, 0, 0, 0, 0});
-      m |= __builtin_shuffle(m, I{4, 5, 6, 7, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
-      m |= __builtin_shuffle(m, I{2, 3, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
-      m |= __builtin_shuffle(m, I{1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0});
-    } else {
-      m |= __builtin_shuffle(m, I{4, 5, 6, 7, 0, 0, 0, 0});
-      m |= __builtin_shuffle(m, I{2, 3, 0, 0, 0, 0, 0, 0});
-      m |= __builtin_shuffle(m, I{1, 0, 0, 0, 0, 0, 0, 0});
-    }
+  [[gnu::always_inline]] static bool any(Lanes<8>::I m) {
+    using I = Lanes<8>::I;
+    m |= __builtin_shuffle(m, I{4, 5, 6, 7, 0, 0, 0, 0});
+    m |= __builtin_shuffle(m, I{2, 3, 0, 0, 0, 0, 0, 0});
+    m |= __builtin_shuffle(m, I{1, 0, 0, 0, 0, 0, 0, 0});
     return m[0] != 0;
   }
 };
@@ -254,7 +246,7 @@ template <int L, class AnyLane>
   row, below, reach, stride, min_base2, offset, dx, dy, dz, unmatched_at
 
 bool search_partners_8(SIGHTLINE_PARTNER_SEARCH_ARGS) {
-  return search_strips<8, ShuffleAnyLane<8>>(SIGHTLINE_PARTNER_SEARCH_CALL);
+  return search_strips<8, ShuffleAnyLane>(SIGHTLINE_PARTNER_SEARCH_CALL);
 }
 #if SIGHTLINE_X86_CLONES
 [[gnu::target("avx2")]] bool search_partners_avx2(SIGHTLINE_PARTNER_SEARCH_ARGS) {
