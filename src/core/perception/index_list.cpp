@@ -46,8 +46,9 @@ std::size_t list_scalar(const std::int32_t* __restrict values, std::size_t n,
 #if SIGHTLINE_X86_CLONES
 // 16 elements a step: compare into a mask, compress the passing positions to the front of a
 // register, store all 16 lanes at the count (the ones past it are overwritten by the next step
-// or are scratch; they stay below i + 16 <= n). The register form of vpcompressd: the memory
-// form is microcoded and slow on AMD Zen 4.
+// or are scratch; they stay below i + 16 <= n). The register form of vpcompressd: published
+// instruction tables list the memory form as microcoded and slow on AMD Zen 4 (not measured
+// here).
 template <class Test>
 [[gnu::target("arch=x86-64-v4")]] std::size_t list_avx512(const std::int32_t* __restrict values,
                                                           std::size_t n, std::int32_t reference,
