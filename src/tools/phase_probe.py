@@ -13,9 +13,9 @@ Usage: phase_probe.py [--rounds N] [--frames F] [--cpu C] BINARY
 
 import argparse
 import os
-import subprocess
-import sys
 import time
+
+from bench_compare import run_once  # (the same `bench frame` run and parse)
 
 
 def probe_ms(steps):
@@ -30,30 +30,20 @@ def probe_ms(steps):
     return (time.thread_time() - start) * 1e3
 
 
-def frame_ms(binary, frames):
-    """The whole-frame thread-CPU median that one `bench frame` run prints."""
-    out = subprocess.run([binary, "bench", "frame", "--frames", str(frames)], check=True,
-                         capture_output=True, text=True).stdout
-    for line in out.splitlines():
-        fields = line.split()
-        if len(fields) == 3 and fields[0] == "total":
-            return float(fields[2])
-    sys.exit(f"phase_probe: {binary} printed no `total` line; is it a sightline binary?")
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("binary")
     parser.add_argument("--rounds", type=int, default=20)
     parser.add_argument("--frames", type=int, default=100)
-    parser.add_argument("--cpu", type=int, default=1, help="core to pin both to (default 1)")
+    parser.add_argument("--cpu", type=int, default=os.cpu_count() - 1,
+                        help="the core both are pinned to (default the last one)")
     parser.add_argument("--steps", type=int, default=1_000_000, help="xorshift steps per probe")
     args = parser.parse_args()
     os.sched_setaffinity(0, {args.cpu})  # (the child bench inherits it)
     print("time      probe_ms  frame_ms")
     for _ in range(args.rounds):
         probe = min(probe_ms(args.steps) for _ in range(3))
-        frame = frame_ms(args.binary, args.frames)
+        frame = run_once(args.binary, args.frames)["total"]
         print(f"{time.strftime('%H:%M:%S')}  {probe:8.1f}  {frame:8.3f}", flush=True)
 
 
