@@ -1,4 +1,6 @@
-# Sightline configuration. Every key is optional: a missing key takes the default shown here.
+# Sightline configuration. Every key is optional: a missing key takes the default shown here,
+# except the five range-image keys marked "tuned" below, whose built-in default is the paper's
+# 180 x 1200 image (rows 180, cols 1200, fill_max_gap_rows 6, max_baseline_rows 12, seed_rows 8).
 # Unknown keys and out-of-range values are errors that name the key and the line.
 
 sensor:
@@ -90,7 +92,7 @@ planner:
     merge_margin_deg: 1.0      # a proposal merges into a queued view only this far inside its edge [deg]
 
 # --- perception: accumulation to object proposals (docs/perception.md); the paper's Table 1 but
-# for the tuned cluster filters ---
+# for the tuned range-image size and cluster filters (config/table1.yaml: the paper's) ---
 perception:
   accumulation:
     window_scans: 10          # N_c: scans in the sliding window
@@ -102,15 +104,18 @@ perception:
     pose_capacity: 4096       # odometry poses kept (live); replay holds the whole file
     max_pose_gap_s: 0.25      # interpolating across a longer odometry gap is an error [s]
   projection:
-    rows: 180                 # range image rows (row 0 = lowest elevation)
-    cols: 1200                # range image columns over 360 deg (column 0 = azimuth 0)
+    # Tuned (docs/simulation.md, "Session 7"): 0.22 x 0.2 deg pixels keep more of the window's
+    # distinct returns on a far, small object than the paper's 180 x 1200 (0.33 x 0.3 deg);
+    # 0.2 deg is the VLP-16's firing step at 600 RPM. The frame costs about 2.3x as much.
+    rows: 270                 # range image rows (row 0 = lowest elevation); tuned (paper: 180)
+    cols: 1800                # range image columns over 360 deg (column 0 = azimuth 0); tuned (paper: 1200)
     elevation_min_deg: -30.0  # bottom edge of the image [deg]
     elevation_max_deg: 30.0   # top edge of the image [deg]
     min_range_m: 0.3          # nearer returns (the robot) are not projected [m]
     max_range_m: 100.0        # farther returns are not projected [m]
   images:
     fill: true                # fill empty rows by interpolating the rows above and below
-    fill_max_gap_rows: 6      # never across more empty rows than this
+    fill_max_gap_rows: 9      # never across more empty rows than this; tuned with rows (paper image: 6)
     fill_max_range_jump: 0.1  # nor across a relative range jump above this (a discontinuity)
     smooth: true              # masked Gaussian smoothing of range and intensity
     smooth_kernel_size: 5     # odd kernel width [pixels]
@@ -119,14 +124,14 @@ perception:
   ground:
     enabled: true             # Bogoslavskyi-Stachniss ground removal, gravity-aligned
     min_baseline_m: 0.15      # row inclination over at least this distance (noise robustness) [m]
-    max_baseline_rows: 12     # ... looking at most this many rows down
+    max_baseline_rows: 18     # ... looking at most this many rows down; tuned with rows (paper image: 12)
     savitzky_golay_window: 5  # 5, 7 or 9: quadratic smoothing of inclination along a column
     start_angle_deg: 20.0     # seeds in the lowest rows are flatter than this [deg]
     max_angle_deg: 25.0       # no ground steeper than this [deg]
     max_angle_step_deg: 5.0   # inclination change between neighbouring ground pixels [deg]
     max_bend_deg: 8.0         # inclination change against the baseline partner [deg]
     max_height_step_m: 0.08   # height change between neighbours (plus slope x distance) [m]
-    seed_rows: 8              # seeds are searched among this many lowest valid rows per column
+    seed_rows: 12             # seeds are searched among this many lowest valid rows per column; tuned with rows (paper image: 8)
   labeling:
     segmentation: full        # depth | depth+intensity | full (--segmentation overrides)
     beta_min_deg: 14.0        # beta_min: depth angle above which neighbours join [deg]

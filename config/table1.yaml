@@ -1,8 +1,16 @@
-# The paper's Table 1 cluster filters, for comparison with the tuned defaults of sightline.yaml
-# (docs/simulation.md, "Table 1 against the tuned defaults"). Every key not given here takes the
-# default of sightline.yaml; the other perception parameters there already are Table 1's.
+# The paper's Table 1 range image and cluster filters, for comparison with the tuned defaults of
+# sightline.yaml (docs/simulation.md, "Table 1 against the tuned defaults"). Every key not given
+# here takes the built-in default, which is Table 1's for every other perception parameter.
 #   build/bin/sightline replay --config config/table1.yaml ...
 perception:
+  projection:
+    rows: 180                 # 60 deg / 180 = 0.33 deg per row
+    cols: 1200                # 360 deg / 1200 = 0.3 deg per column
+  images:
+    fill_max_gap_rows: 6      # the row counts below scale with rows (ours, not the paper's)
+  ground:
+    max_baseline_rows: 12
+    seed_rows: 8
   filters:
     volume_min_m3: 0.01       # V_min [m^3]
     volume_max_m3: 0.8        # V_max [m^3]

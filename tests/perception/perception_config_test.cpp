@@ -1,5 +1,6 @@
 // The perception: section: the shipped sightline.yaml holds the code defaults (Table 1 but for the
-// tuned cluster filters), config/table1.yaml the paper's filters; the files parse,
+// tuned cluster filters) and a tuned range image, config/table1.yaml the paper's image and
+// filters; the files parse,
 // and bad values or unknown keys are errors naming the file, line and key.
 #include <gtest/gtest.h>
 
@@ -22,13 +23,19 @@ TEST(PerceptionConfig, TheShippedFileHoldsTheDefaults) {
   EXPECT_DOUBLE_EQ(p.accumulation.min_translation_m, 0.15);
   EXPECT_DOUBLE_EQ(p.accumulation.min_rotation_deg, 30.0);
   EXPECT_DOUBLE_EQ(p.accumulation.frame_rate_hz, 2.0);
-  EXPECT_EQ(p.projection.rows, 180);
-  EXPECT_EQ(p.projection.cols, 1200);
   EXPECT_DOUBLE_EQ(p.label.beta_min_deg, 14.0);
   EXPECT_DOUBLE_EQ(p.label.intensity_min, 25.0);
   EXPECT_DOUBLE_EQ(p.label.intensity_jump, 60.0);
   EXPECT_EQ(p.label.mode, perception::SegmentationMode::kFull);
   EXPECT_DOUBLE_EQ(p.proposals.unique_radius_m, 0.5);
+  // The range image tuned on the simulated missions: finer than the paper's (and the code
+  // default's) 180 x 1200, with the row counts that bound searches along a column scaled by the
+  // same 1.5.
+  EXPECT_EQ(p.projection.rows, 270);
+  EXPECT_EQ(p.projection.cols, 1800);
+  EXPECT_EQ(p.fill.max_gap_rows, 9);
+  EXPECT_EQ(p.ground.max_baseline_rows, 18);
+  EXPECT_EQ(p.ground.seed_rows, 12);
   // The filters tuned on the simulated missions (docs/simulation.md) are the code defaults.
   const perception::FilterOptions defaults;
   EXPECT_DOUBLE_EQ(p.filter.volume_min_m3, defaults.volume_min_m3);
@@ -46,6 +53,12 @@ TEST(PerceptionConfig, TheShippedFileHoldsTheDefaults) {
 
 TEST(PerceptionConfig, TableOneFileHoldsThePapersFilters) {
   const SightlineConfig c = load_config(std::string(SIGHTLINE_SOURCE_DIR) + "/config/table1.yaml");
+  const perception::ProjectionOptions& image = c.perception.projection;
+  EXPECT_EQ(image.rows, 180);
+  EXPECT_EQ(image.cols, 1200);
+  EXPECT_EQ(c.perception.fill.max_gap_rows, perception::FillOptions{}.max_gap_rows);
+  EXPECT_EQ(c.perception.ground.max_baseline_rows, perception::GroundOptions{}.max_baseline_rows);
+  EXPECT_EQ(c.perception.ground.seed_rows, perception::GroundOptions{}.seed_rows);
   const perception::FilterOptions& f = c.perception.filter;
   EXPECT_DOUBLE_EQ(f.volume_min_m3, 0.01);
   EXPECT_DOUBLE_EQ(f.volume_max_m3, 0.8);

@@ -22,6 +22,9 @@ struct AccumulationOptions {
 };
 
 struct ProjectionOptions {
+  // The paper's image, which the unit tests and benchmarks use. config/sightline.yaml ships a
+  // finer one tuned on the simulated missions (270 x 1800, with the row counts of the fill and
+  // the ground search scaled to match; docs/simulation.md, "Session 7").
   int rows = 180;
   int cols = 1200;
   double elevation_min_deg = -30.0;  // bottom edge of row 0
