@@ -155,6 +155,8 @@ perception:
     height_max_m: 1.3         # world z extent; door frames, wall edges are taller (0 = off) [m]
     thickness_ratio_min: 0.06 # sqrt(smallest / middle PCA eigenvalue); door leaves and wall
                               # patches are planes (0.03-0.05), artifacts solid (0 = off)
+    tall_height_m: 0.8        # a cluster taller than this [m] (0 = off) ...
+    tall_normal_std_min: 0.45 # ... needs this normal spread: door leaves are tall and smooth
   proposals:
     enabled: true             # merge clusters one camera view covers
     fov_wide_deg: 60.0        # PTZ horizontal field of view, widest zoom [deg]

@@ -23,3 +23,4 @@ perception:
     intensity_mean_min: 0.0   # no mean-intensity floor
     height_max_m: 0.0         # no height limit
     thickness_ratio_min: 0.0  # no flatness test
+    tall_height_m: 0.0        # no tall-and-smooth test

@@ -104,6 +104,8 @@ void parse_filters(Section s, FilterOptions& f) {
   f.intensity_mean_min = s.number("intensity_mean_min", f.intensity_mean_min, 0.0, 255.0);
   f.height_max_m = s.number("height_max_m", f.height_max_m, 0.0, 100.0);
   f.thickness_ratio_min = s.number("thickness_ratio_min", f.thickness_ratio_min, 0.0, 1.0);
+  f.tall_height_m = s.number("tall_height_m", f.tall_height_m, 0.0, 100.0);
+  f.tall_normal_std_min = s.number("tall_normal_std_min", f.tall_normal_std_min, 0.0, 1.0);
   s.finish();
 }
 

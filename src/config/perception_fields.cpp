@@ -75,6 +75,8 @@ const std::array kFields = {
     SIGHTLINE_FIELD("perception.filters.intensity_mean_min", filter.intensity_mean_min),
     SIGHTLINE_FIELD("perception.filters.height_max_m", filter.height_max_m),
     SIGHTLINE_FIELD("perception.filters.thickness_ratio_min", filter.thickness_ratio_min),
+    SIGHTLINE_FIELD("perception.filters.tall_height_m", filter.tall_height_m),
+    SIGHTLINE_FIELD("perception.filters.tall_normal_std_min", filter.tall_normal_std_min),
     SIGHTLINE_FIELD("perception.proposals.enabled", merge.enabled),
     SIGHTLINE_FIELD("perception.proposals.fov_wide_deg", merge.fov_wide_deg),
     SIGHTLINE_FIELD("perception.proposals.fov_tele_deg", merge.fov_tele_deg),

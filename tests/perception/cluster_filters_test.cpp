@@ -1,7 +1,7 @@
 // The cluster filters on small constructed clusters with known answers: the paper's bounds, the
 // range-scaled point minimum, the normal-spread ceiling, the mean-intensity floor, the height
-// limit and the thickness floor, each off with the paper's values. Plus the statistics
-// ClusterAnalyzer derives for them.
+// limit, the thickness floor and the tall-and-smooth test, each off with the paper's values. Plus
+// the statistics ClusterAnalyzer derives for them.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -28,6 +28,7 @@ FilterOptions table1() {
   o.intensity_mean_min = 0.0;
   o.height_max_m = 0.0;
   o.thickness_ratio_min = 0.0;
+  o.tall_height_m = 0.0;
   return o;
 }
 
@@ -118,15 +119,22 @@ TEST(ClusterFilters, NormalSpreadCeilingMeanIntensityFloorAndHeightLimit) {
   EXPECT_EQ(apply_filters(o, c), RejectedBy::kNone);
 }
 
+// A strip of an urban door leaf as the robot passes it a metre or two away.
+Cluster door_strip(std::uint32_t points, const Eigen::Vector3f& extent, float thickness_ratio,
+                   float range_m) {
+  Cluster door = object_like();
+  door.moments.points = points;
+  door.extent_world = extent;
+  door.thickness_ratio = thickness_ratio;
+  door.range_m = range_m;
+  return door;
+}
+
 TEST(ClusterFilters, ThicknessFloorRejectsADoorLeafAndKeepsSolidObjects) {
   // The strip of an urban door leaf below its window as the robot passes it 1.5 m away: as
   // bright, spread and large as an object (replay: I 46, normal spread 0.32, 0.01 m^3), under
   // 1.3 m, but a plane.
-  Cluster door = object_like();
-  door.moments.points = 3000;
-  door.extent_world = Eigen::Vector3f(0.31F, 0.04F, 0.97F);
-  door.thickness_ratio = 0.04F;
-  door.range_m = 1.5F;
+  Cluster door = door_strip(3000, Eigen::Vector3f(0.31F, 0.04F, 0.97F), 0.04F, 1.5F);
   const FilterOptions tuned;
   EXPECT_EQ(apply_filters(tuned, door), RejectedBy::kVolume);
   EXPECT_EQ(apply_filters(table1(), door), RejectedBy::kNone);  // the paper has no such test
@@ -135,6 +143,29 @@ TEST(ClusterFilters, ThicknessFloorRejectsADoorLeafAndKeepsSolidObjects) {
   Cluster rope = object_like();  // a rope coil's top seen at a low angle: thin but not flat
   rope.thickness_ratio = 0.12F;
   EXPECT_EQ(apply_filters(tuned, rope), RejectedBy::kNone);
+}
+
+TEST(ClusterFilters, ATallSmoothClusterIsAStructureATallRoughOneIsKept) {
+  // A door leaf's edge strip passed 1.6 m away on urban-2 (replay at 270 x 1800): solid enough
+  // for the thickness floor, bright, 0.93 m tall, but smooth.
+  Cluster door = door_strip(4756, Eigen::Vector3f(0.32F, 0.08F, 0.93F), 0.2F, 1.6F);
+  door.normal_std = 0.40F;
+  door.mean_intensity = 47.0F;
+  const FilterOptions tuned;
+  EXPECT_EQ(apply_filters(tuned, door), RejectedBy::kNormals);
+  EXPECT_EQ(apply_filters(table1(), door), RejectedBy::kNone);  // the paper has no such test
+  door.normal_std = 0.46F;                                      // rough enough: kept
+  EXPECT_EQ(apply_filters(tuned, door), RejectedBy::kNone);
+  Cluster survivor = door;  // a sitting survivor: as tall, but rough
+  survivor.normal_std = 0.62F;
+  EXPECT_EQ(apply_filters(tuned, survivor), RejectedBy::kNone);
+  Cluster backpack = door;  // as smooth, but under the height: not a structure by this test
+  backpack.normal_std = 0.40F;
+  backpack.extent_world.z() = 0.5F;
+  EXPECT_EQ(apply_filters(tuned, backpack), RejectedBy::kNone);
+  FilterOptions off = tuned;
+  off.tall_height_m = 0.0;
+  EXPECT_EQ(apply_filters(off, door), RejectedBy::kNone);
 }
 
 // A tiny image: a flat square patch (cluster 1) and a thick cross of three segments (cluster

@@ -49,6 +49,8 @@ TEST(PerceptionConfig, TheShippedFileHoldsTheDefaults) {
   EXPECT_DOUBLE_EQ(p.filter.intensity_mean_min, defaults.intensity_mean_min);
   EXPECT_DOUBLE_EQ(p.filter.height_max_m, defaults.height_max_m);
   EXPECT_DOUBLE_EQ(p.filter.thickness_ratio_min, defaults.thickness_ratio_min);
+  EXPECT_DOUBLE_EQ(p.filter.tall_height_m, defaults.tall_height_m);
+  EXPECT_DOUBLE_EQ(p.filter.tall_normal_std_min, defaults.tall_normal_std_min);
 }
 
 TEST(PerceptionConfig, TableOneFileHoldsThePapersFilters) {
@@ -71,6 +73,7 @@ TEST(PerceptionConfig, TableOneFileHoldsThePapersFilters) {
   EXPECT_DOUBLE_EQ(f.intensity_mean_min, 0.0);
   EXPECT_DOUBLE_EQ(f.height_max_m, 0.0);
   EXPECT_DOUBLE_EQ(f.thickness_ratio_min, 0.0);
+  EXPECT_DOUBLE_EQ(f.tall_height_m, 0.0);
   EXPECT_DOUBLE_EQ(c.perception.label.intensity_min, 25.0);
 }
 
@@ -107,6 +110,10 @@ TEST(PerceptionConfig, ErrorsNameFileLineAndKey) {
       error_of("perception:\n  filters:\n    height_max_m: 1.3\n    thickness_ratio_min: 1.5\n");
   EXPECT_NE(flat.find("test.yaml:4"), std::string::npos) << flat;
   EXPECT_NE(flat.find("perception.filters.thickness_ratio_min"), std::string::npos) << flat;
+  const std::string tall =
+      error_of("perception:\n  filters:\n    tall_height_m: 0.8\n    tall_normal_std_min: 2\n");
+  EXPECT_NE(tall.find("test.yaml:4"), std::string::npos) << tall;
+  EXPECT_NE(tall.find("perception.filters.tall_normal_std_min"), std::string::npos) << tall;
   EXPECT_NE(flat.find("allowed: 0 to 1"), std::string::npos) << flat;
 }
 

@@ -102,6 +102,11 @@ struct FilterOptions {
   // least this: a door leaf or wall patch is a plane (0.03-0.05 at 8 mm range noise), the
   // artifacts are solid (>= 0.1 in 99 % of their clusters on the simulated missions). 0 = off.
   double thickness_ratio_min = 0.06;
+  // A cluster taller than tall_height_m needs a normal spread of at least tall_normal_std_min:
+  // door leaves and wall edges seen from 1-3 m are tall and smooth (spread 0.2-0.45), the only
+  // artifacts that tall are survivors, which are rough. 0 = off (Table 1).
+  double tall_height_m = 0.8;
+  double tall_normal_std_min = 0.45;
 };
 
 struct MergeOptions {

@@ -74,6 +74,10 @@ RejectedBy apply_filters(const FilterOptions& o, const Cluster& c) {
     return RejectedBy::kNormals;
   }
   if (c.mean_intensity < o.intensity_mean_min) return RejectedBy::kNormals;
+  if (o.tall_height_m > 0.0 && c.extent_world.z() > o.tall_height_m &&
+      c.normal_std < o.tall_normal_std_min) {
+    return RejectedBy::kNormals;  // a smooth structure: door leaf, wall edge
+  }
   return RejectedBy::kNone;
 }
 
