@@ -100,7 +100,8 @@ def main():
         if not (mission / "sim" / "visibility.json").exists():
             continue
         scene, seed = mission.name.rsplit("-", 1)
-        group = (scene, "1-3" if int(seed) <= 3 else "4-6")
+        first = (int(seed) - 1) // 3 * 3 + 1  # seeds pooled in threes: 1-3, 4-6, 7-9, ...
+        group = (scene, f"{first}-{first + 2}")
         for name, values in mission_ratios(mission, args.min_returns, args.window).items():
             pooled[group][name].extend(values)
     columns = ["a_window", "b_revolution", "c_cluster", "d_proposal", "e_start"]
