@@ -107,15 +107,15 @@ perception:
     # Tuned (docs/simulation.md, "Session 7"): 0.22 x 0.2 deg pixels keep more of the window's
     # distinct returns on a far, small object than the paper's 180 x 1200 (0.33 x 0.3 deg);
     # 0.2 deg is the VLP-16's firing step at 600 RPM. The frame costs about 2.3x as much.
-    rows: 270                 # range image rows (row 0 = lowest elevation); tuned (paper: 180)
-    cols: 1800                # range image columns over 360 deg (column 0 = azimuth 0); tuned (paper: 1200)
+    rows: 270                 # tuned (paper: 180): range image rows (row 0 = lowest elevation)
+    cols: 1800                # tuned (paper: 1200): columns over 360 deg (column 0 = azimuth 0)
     elevation_min_deg: -30.0  # bottom edge of the image [deg]
     elevation_max_deg: 30.0   # top edge of the image [deg]
     min_range_m: 0.3          # nearer returns (the robot) are not projected [m]
     max_range_m: 100.0        # farther returns are not projected [m]
   images:
     fill: true                # fill empty rows by interpolating the rows above and below
-    fill_max_gap_rows: 9      # never across more empty rows than this; tuned with rows (paper image: 6)
+    fill_max_gap_rows: 9      # tuned with rows (paper image: 6): never across more empty rows
     fill_max_range_jump: 0.1  # nor across a relative range jump above this (a discontinuity)
     smooth: true              # masked Gaussian smoothing of range and intensity
     smooth_kernel_size: 5     # odd kernel width [pixels]
@@ -124,14 +124,15 @@ perception:
   ground:
     enabled: true             # Bogoslavskyi-Stachniss ground removal, gravity-aligned
     min_baseline_m: 0.15      # row inclination over at least this distance (noise robustness) [m]
-    max_baseline_rows: 18     # ... looking at most this many rows down; tuned with rows (paper image: 12)
+    max_baseline_rows: 18     # tuned with rows (paper image: 12): ... at most this many rows down
     savitzky_golay_window: 5  # 5, 7 or 9: quadratic smoothing of inclination along a column
     start_angle_deg: 20.0     # seeds in the lowest rows are flatter than this [deg]
     max_angle_deg: 25.0       # no ground steeper than this [deg]
     max_angle_step_deg: 5.0   # inclination change between neighbouring ground pixels [deg]
     max_bend_deg: 8.0         # inclination change against the baseline partner [deg]
     max_height_step_m: 0.08   # height change between neighbours (plus slope x distance) [m]
-    seed_rows: 12             # seeds are searched among this many lowest valid rows per column; tuned with rows (paper image: 8)
+    seed_rows: 12             # tuned with rows (paper image: 8): seeds are searched among this
+                              # many lowest valid rows per column
   labeling:
     segmentation: full        # depth | depth+intensity | full (--segmentation overrides)
     beta_min_deg: 14.0        # beta_min: depth angle above which neighbours join [deg]
