@@ -8,10 +8,14 @@ range of the LiDAR's range at five events divided by the static camera's range:
   (a) >= MIN_RETURNS returns on the artifact summed over one accumulation window of admitted
       revolutions (a revolution enters after 0.15 m or 30 deg, as in the accumulation);
   (b) >= MIN_RETURNS returns in one revolution;
+  (p) >= MIN_RETURNS range-image pixels on the artifact in one frame;
+  (g) >= MIN_RETURNS of those pixels not labelled ground;
   (c) the first cluster of any kind (passed or rejected) within 0.3 m of its box;
   (d) the first proposal (the evaluation's, found artifacts only);
   (e) its distance when the mission starts.
-(a) and (b) come from the simulator's visibility.json (returns per object per revolution).
+(a) and (b) come from the simulator's visibility.json (returns per object per revolution), (p)
+and (g) from replay/full/artifact_pixels.jsonl (`sightline replay --truth`, as `./run eval`
+replays full mode) and are left out without it.
 
 Usage: python3 src/tools/range_ceiling.py DIR [--min-returns 10] [--window 10]
 """
@@ -42,6 +46,8 @@ def mission_ratios(mission, min_returns, window):
     visible = json.loads((mission / "sim" / "visibility.json").read_text())["per_revolution"]
     metrics = json.loads((mission / "report" / "metrics.json").read_text())
     clusters = [json.loads(line) for line in (mission / "replay" / "full" / "clusters.jsonl").open()]
+    pixels_file = mission / "replay" / "full" / "artifact_pixels.jsonl"
+    pixels = [json.loads(line) for line in pixels_file.open()] if pixels_file.exists() else []
     poses = truth["path"]["poses"]
     times = [p[0] for p in poses]
 
@@ -74,9 +80,15 @@ def mission_ratios(mission, min_returns, window):
                     return t
             return None
 
+        def first_frame(count):
+            return next((f["t"] for f in pixels if obj["id"] in f["artifacts"] and
+                         count(f["artifacts"][obj["id"]]) >= min_returns), None)
+
         events = {
             "a_window": first_window(window),
             "b_revolution": first_window(1),
+            "p_pixels": first_frame(lambda a: a["pixels"]),
+            "g_not_ground": first_frame(lambda a: a["pixels"] - a["ground"]),
             "c_cluster": next((f["t"] for f in clusters if any(
                 box_distance(obj, c["center_world"]) <= 0.3 for c in f["clusters"])), None),
         }
@@ -104,7 +116,8 @@ def main():
         group = (scene, f"{first}-{first + 2}")
         for name, values in mission_ratios(mission, args.min_returns, args.window).items():
             pooled[group][name].extend(values)
-    columns = ["a_window", "b_revolution", "c_cluster", "d_proposal", "e_start"]
+    columns = ["a_window", "b_revolution", "p_pixels", "g_not_ground", "c_cluster", "d_proposal",
+               "e_start"]
     print("scene  seeds  artifacts  " + "  ".join(columns))
     for (scene, seeds), r in sorted(pooled.items()):
         cells = [f"{statistics.median(r[c]):.2f}" if r[c] else "-" for c in columns]

@@ -1,9 +1,11 @@
 // `sightline replay --pcap FILE --odom FILE.tum --config FILE.yaml --out DIR
-//  [--segmentation depth|depth+intensity|full] [--images EVERY_N] [--head FILE.yaml]`
+//  [--segmentation depth|depth+intensity|full] [--images EVERY_N] [--head FILE.yaml]
+//  [--truth truth.json]`
 // Runs the perception pipeline over a capture with its odometry and writes proposals.jsonl
 // (the proposals the waypoint planner hands to the camera, with pan_deg/tilt_deg/zoom),
 // skipped_proposals.jsonl (the ones it does not, with skip_reason), clusters.jsonl,
-// summary.json and (every Nth frame) PNG images of the stages.
+// summary.json, (every Nth frame) PNG images of the stages and, with a mission's truth,
+// artifact_pixels.jsonl (artifact_pixels.hpp).
 #include <fmt/core.h>
 
 #include <algorithm>
@@ -15,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "artifact_pixels.hpp"
 #include "commands.hpp"
 #include "image_writer.hpp"
 #include "replay_planner.hpp"
@@ -39,6 +42,7 @@ struct ReplayArgs {
   std::string segmentation;  // empty: as configured
   int images_every = 0;      // 0: no images
   std::string head;          // empty: replay_head_profile() default
+  std::string truth;         // empty: no artifact_pixels.jsonl
 };
 
 // The whole TUM file into a pose buffer sized to hold it. Errors name the file and line.
@@ -123,6 +127,12 @@ void run_replay(const ReplayArgs& args) {
   if (!proposals_out || !skipped_out || !clusters_out)
     throw std::runtime_error(args.out + ": cannot write outputs");
 
+  std::unique_ptr<ArtifactPixelLog> artifact_pixels;
+  if (!args.truth.empty()) {
+    artifact_pixels =
+        std::make_unique<ArtifactPixelLog>(args.truth, args.out + "/artifact_pixels.jsonl");
+  }
+
   StageTimes times;
   std::uint64_t scans = 0, partial_scans = 0, proposals = 0, skipped = 0;
   const auto process = [&] {
@@ -165,6 +175,7 @@ void run_replay(const ReplayArgs& args) {
         ++skipped;
       }
     }
+    if (artifact_pixels) artifact_pixels->write(*pipeline, frame);
     if (args.images_every > 0 && frame.frame % static_cast<std::uint64_t>(args.images_every) == 0) {
       write_frame_images(args.out, *pipeline, frame);
     }
@@ -244,6 +255,10 @@ void add_replay_command(CLI::App& app) {
   cmd->add_option("--head", args->head,
                   "Head profile for the waypoint planner (default heads/sony_evi_d70.yaml "
                   "beside --config)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--truth", args->truth,
+                  "Mission truth (truth.json): also write artifact_pixels.jsonl, per frame and "
+                  "artifact what became of its pixels")
       ->check(CLI::ExistingFile);
   cmd->callback([args] { run_replay(*args); });
 }

@@ -33,6 +33,29 @@ bool seen_in_another_view(const fs::path& run_dir, const nlohmann::json& artifac
   return false;
 }
 
+// replay --truth's artifact_pixels.jsonl: one line per frame; in full mode every pixel on an
+// artifact is labelled, so the labels add up to the pixels; and some artifact is clustered.
+void expect_artifact_pixels_add_up(const fs::path& file, int frames) {
+  std::ifstream in(file);
+  ASSERT_TRUE(in.good()) << file;
+  int lines = 0, clustered_max = 0;
+  for (std::string line; std::getline(in, line); ++lines) {
+    const nlohmann::json frame = nlohmann::json::parse(line);
+    for (const auto& [id, a] : frame["artifacts"].items()) {
+      const int pixels = a["pixels"], clustered = a["clustered"];
+      EXPECT_EQ(a["ground"].get<int>() + a["background"].get<int>() + a["speckle"].get<int>() +
+                    a["overflow"].get<int>() + clustered,
+                pixels)
+          << id << " in line " << lines + 1;
+      EXPECT_LE(a["filled"].get<int>(), pixels) << id;
+      EXPECT_LE(a["largest_cluster"].get<int>(), clustered) << id;
+      clustered_max = std::max(clustered_max, clustered);
+    }
+  }
+  EXPECT_EQ(lines, frames);
+  EXPECT_GE(clustered_max, 50);  // a backpack or survivor near the path fills a cluster
+}
+
 int run(const std::string& command) {
   return sightline::test::run_quiet(command);
 }
@@ -44,7 +67,8 @@ TEST(MissionEndToEnd, ReplayOfAShortMineMissionFindsItsLargeArtifacts) {
   const std::string sim = (dir / "sim").string(), out = (dir / "run").string();
   ASSERT_EQ(run(bin + " simulate --scene mine --seed 3 --duration 15 --out " + sim), 0);
   ASSERT_EQ(run(bin + " replay --pcap " + sim + "/scan.pcap --odom " + sim + "/odom.tum --config " +
-                SIGHTLINE_SOURCE_DIR + "/config/sightline.yaml --out " + out),
+                SIGHTLINE_SOURCE_DIR + "/config/sightline.yaml --out " + out + " --truth " + sim +
+                "/truth.json"),
             0);
   ASSERT_EQ(run(bin + " evaluate --truth " + sim + "/truth.json --run " + out), 0);
 
@@ -90,6 +114,9 @@ TEST(MissionEndToEnd, ReplayOfAShortMineMissionFindsItsLargeArtifacts) {
   }
   EXPECT_GE(m["artifact_recall"].get<double>(), 0.3);
   EXPECT_GE(static_cast<double>(found) / std::max(artifacts, 1), 0.4);
+  std::ifstream summary(fs::path(out) / "summary.json");
+  expect_artifact_pixels_add_up(fs::path(out) / "artifact_pixels.jsonl",
+                                nlohmann::json::parse(summary)["frames"].get<int>());
   fs::remove_all(dir);
 }
 
