@@ -18,6 +18,10 @@ constexpr double kMarginM = 0.03;
 constexpr double kAboveBaseM = 0.025;
 
 bool on_artifact(const eval::TruthObject& o, const Eigen::Vector3d& p) {
+  // Nearly every pixel is far from every artifact: the sphere around the box turns those away
+  // before the box test's trigonometry (which made `--truth` replays 2.5x slower).
+  const double reach = o.obb_size.norm() / 2.0 + kMarginM;
+  if ((p - o.obb_center).squaredNorm() > reach * reach) return false;
   return p.z() > o.obb_center.z() - o.obb_size.z() / 2.0 + kAboveBaseM &&
          o.distance_to_box(p) <= kMarginM;
 }
