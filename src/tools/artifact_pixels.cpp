@@ -1,5 +1,6 @@
 #include "artifact_pixels.hpp"
 
+#include <algorithm>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
