@@ -1,6 +1,7 @@
 # Sightline configuration. Every key is optional: a missing key takes the default shown here,
-# except the five range-image keys marked "tuned" below, whose built-in default is the paper's
-# 180 x 1200 image (rows 180, cols 1200, fill_max_gap_rows 6, max_baseline_rows 12, seed_rows 8).
+# except the six keys marked "tuned" below. Five are the range image's, whose built-in default is
+# the paper's 180 x 1200 image (rows 180, cols 1200, fill_max_gap_rows 6, max_baseline_rows 12,
+# seed_rows 8); the sixth is ground removal's max_bend_deg (built-in 8).
 # Unknown keys and out-of-range values are errors that name the key and the line.
 
 sensor:
@@ -92,7 +93,8 @@ planner:
     merge_margin_deg: 1.0      # a proposal merges into a queued view only this far inside its edge [deg]
 
 # --- perception: accumulation to object proposals (docs/perception.md); the paper's Table 1 but
-# for the tuned range-image size and cluster filters (config/table1.yaml: the paper's) ---
+# for the tuned range-image size, ground bend and cluster filters (config/table1.yaml: the
+# paper's image and filters) ---
 perception:
   accumulation:
     window_scans: 10          # N_c: scans in the sliding window
@@ -129,7 +131,9 @@ perception:
     start_angle_deg: 20.0     # seeds in the lowest rows are flatter than this [deg]
     max_angle_deg: 25.0       # no ground steeper than this [deg]
     max_angle_step_deg: 5.0   # inclination change between neighbouring ground pixels [deg]
-    max_bend_deg: 8.0         # inclination change against the baseline partner [deg]
+    max_bend_deg: 4.0         # tuned (built-in: 8): inclination change against the baseline
+                              # partner [deg]; an object's foot bends faster than a floor
+                              # undulates (docs/simulation.md, "Session 8")
     max_height_step_m: 0.08   # height change between neighbours (plus slope x distance) [m]
     seed_rows: 12             # tuned with rows (paper image: 8): seeds are searched among this
                               # many lowest valid rows per column

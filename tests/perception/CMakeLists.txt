@@ -31,7 +31,7 @@ endif()
 if(NOT SIGHTLINE_CORE_ONLY)
   sightline_test(perception_config_test
     SOURCES perception_config_test.cpp
-    LIBS sightline::sightline_config)
+    LIBS sightline::sightline_config sightline::sightline_perception)
 endif()
 # Through the real binary: simulate (issue 4), replay, match against the truth.
 if(NOT SIGHTLINE_CORE_ONLY AND TARGET sightline)

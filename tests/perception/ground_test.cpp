@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "perception/test_scene.hpp"
-#include "sightline/perception/frame_pipeline.hpp"
+#include "perception/tunnel_ground_shares.hpp"
 #include "sightline/perception/ground_remover.hpp"
-#include "sightline/perception/synthetic_tunnel.hpp"
+#include "sightline/perception/perception_options.hpp"
 
 namespace sightline::perception {
 namespace {
@@ -122,43 +122,14 @@ TEST(GroundRemoval, PitchedAndRolledSensorUsesTheGravityDirection) {
   EXPECT_LE(s.other, 0.02);
 }
 
-// The measure: the accumulated 10-scan tunnel window at 1 cm range noise, with gait
-// pitch/roll, classified geometrically in the world frame.
+// The measure (tunnel_ground_shares.hpp) with the code defaults; the shipped config's
+// options are checked in perception_config_test.
 TEST(GroundRemoval, AccumulatedNoisyTunnelMeetsTheTargets) {
-  SyntheticTunnelOptions tunnel;
-  tunnel.noise_m = 0.01;
-  const SyntheticCapture capture = generate_synthetic_tunnel(tunnel);
-  PerceptionOptions options;
-  PoseBuffer poses(options.poses);
-  for (const TimedPose& p : capture.poses) poses.push(p);
-  FramePipeline pipeline(options);
-  for (const Scan& scan : capture.scans)
-    ASSERT_EQ(pipeline.add_scan(scan, poses), Admission::kAdmitted);
-  pipeline.process_frame();
-  const RangeImage& image = pipeline.image();
-  const Eigen::Isometry3f world = pipeline.window().last_admitted().isometry().cast<float>();
-  int floor = 0, floor_ground = 0, wall = 0, wall_ground = 0;
-  for (std::size_t p = 0; p < image.pixels(); ++p) {
-    if (!image.valid(static_cast<int>(p))) continue;
-    const Eigen::Vector3f w = world * image.xyz[p];
-    bool on_box = false;
-    for (const SyntheticBox& b : capture.boxes) {
-      on_box |= ((w.cast<double>() - b.center).cwiseAbs() - 0.5 * b.size).maxCoeff() < 0.1;
-    }
-    if (on_box) continue;
-    const bool ground = pipeline.labels()[p] == label::kGround;
-    if (w.z() < 0.04 && std::abs(w.y()) < tunnel.half_width_m - 0.03) {  // not the wall foot
-      ++floor;
-      floor_ground += ground;
-    } else if (std::abs(std::abs(w.y()) - tunnel.half_width_m) < 0.04 && w.z() > 0.1) {
-      ++wall;
-      wall_ground += ground;
-    }
-  }
-  ASSERT_GT(floor, 10000);
-  ASSERT_GT(wall, 10000);
-  EXPECT_GE(double(floor_ground) / floor, 0.95);
-  EXPECT_LE(double(wall_ground) / wall, 0.02);
+  const test::TunnelGroundShares s = test::tunnel_ground_shares(PerceptionOptions{});
+  ASSERT_GT(s.floor, 10000);
+  ASSERT_GT(s.wall, 10000);
+  EXPECT_GE(double(s.floor_ground) / s.floor, 0.95);
+  EXPECT_LE(double(s.wall_ground) / s.wall, 0.02);
 }
 
 }  // namespace

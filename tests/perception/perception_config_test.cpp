@@ -1,11 +1,12 @@
 // The perception: section: the shipped sightline.yaml holds the code defaults (Table 1 but for the
-// tuned cluster filters) and a tuned range image, config/table1.yaml the paper's image and
-// filters; the files parse,
-// and bad values or unknown keys are errors naming the file, line and key.
+// tuned cluster filters) but for a tuned range image and ground bend, config/table1.yaml the
+// paper's image and filters; the files parse, and bad values or unknown keys are errors naming
+// the file, line and key.
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include "perception/tunnel_ground_shares.hpp"
 #include "sightline/config/sightline_config.hpp"
 #include "support/config_error.hpp"
 
@@ -36,6 +37,9 @@ TEST(PerceptionConfig, TheShippedFileHoldsTheDefaults) {
   EXPECT_EQ(p.fill.max_gap_rows, 9);
   EXPECT_EQ(p.ground.max_baseline_rows, 18);
   EXPECT_EQ(p.ground.seed_rows, 12);
+  // Ground removal's bend against the baseline partner, tuned on the simulated missions (code
+  // default 8 deg): the feet of far helmets and ropes were grown into the floor.
+  EXPECT_DOUBLE_EQ(p.ground.max_bend_deg, 4.0);
   // The filters tuned on the simulated missions (docs/simulation.md) are the code defaults.
   const perception::FilterOptions defaults;
   EXPECT_DOUBLE_EQ(p.filter.volume_min_m3, defaults.volume_min_m3);
@@ -51,6 +55,19 @@ TEST(PerceptionConfig, TheShippedFileHoldsTheDefaults) {
   EXPECT_DOUBLE_EQ(p.filter.thickness_ratio_min, defaults.thickness_ratio_min);
   EXPECT_DOUBLE_EQ(p.filter.tall_height_m, defaults.tall_height_m);
   EXPECT_DOUBLE_EQ(p.filter.tall_normal_std_min, defaults.tall_normal_std_min);
+}
+
+// The tighter bend must still take the floor and leave the walls: the ground test's measure
+// (tunnel_ground_shares.hpp) with the shipped file's perception options.
+TEST(PerceptionConfig, TheShippedGroundRemovalMeetsTheTunnelTargets) {
+  const SightlineConfig c =
+      load_config(std::string(SIGHTLINE_SOURCE_DIR) + "/config/sightline.yaml");
+  const perception::test::TunnelGroundShares s =
+      perception::test::tunnel_ground_shares(c.perception);
+  ASSERT_GT(s.floor, 10000);
+  ASSERT_GT(s.wall, 10000);
+  EXPECT_GE(double(s.floor_ground) / s.floor, 0.95);
+  EXPECT_LE(double(s.wall_ground) / s.wall, 0.02);
 }
 
 TEST(PerceptionConfig, TableOneFileHoldsThePapersFilters) {
