@@ -41,7 +41,7 @@ struct ReplayArgs {
   std::string out;
   std::string segmentation;  // empty: as configured
   int images_every = 0;      // 0: no images
-  std::string head;          // empty: replay_head_profile() default
+  std::string head;          // empty: the config's head.profile (replay_head_profile())
   std::string truth;         // empty: no artifact_pixels.jsonl
 };
 
@@ -116,7 +116,7 @@ void run_replay(const ReplayArgs& args) {
              pipeline->memory_bytes() / 1048576.0, poses->size(), poses->first_time_s(),
              poses->last_time_s(), to_string(options.label.mode));
 
-  const std::string head_file = replay_head_profile(args.head, args.config);
+  const std::string head_file = replay_head_profile(args.head, cfg.head, args.config);
   const config::HeadConfig head = config::load_head_config(head_file);
   ReplayPlanner replay_planner(head.model, cfg.planner);
   fmt::print(stderr, "planner: head profile {} ({})\n", head_file, head.name);
@@ -253,8 +253,7 @@ void add_replay_command(CLI::App& app) {
   cmd->add_option("--images", args->images_every, "PNG images every Nth frame (0 = none)")
       ->check(CLI::NonNegativeNumber);
   cmd->add_option("--head", args->head,
-                  "Head profile for the waypoint planner (default heads/sony_evi_d70.yaml "
-                  "beside --config)")
+                  "Head profile for the waypoint planner (default: the config's head.profile)")
       ->check(CLI::ExistingFile);
   cmd->add_option("--truth", args->truth,
                   "Mission truth (truth.json): also write artifact_pixels.jsonl, per frame and "

@@ -34,15 +34,17 @@ double range_image_depth(const perception::RangeImage& image,
 
 }  // namespace
 
-std::string replay_head_profile(const std::string& head_file, const std::string& config_file) {
+std::string replay_head_profile(const std::string& head_file, const config::DaemonHeadConfig& head,
+                                const std::string& config_file) {
   namespace fs = std::filesystem;
   if (!head_file.empty()) return head_file;
-  const fs::path beside = fs::path(config_file).parent_path() / "heads" / "sony_evi_d70.yaml";
-  if (fs::exists(beside)) return beside.string();
+  if (fs::exists(head.profile)) return head.profile;
   const fs::path from_cwd = "config/heads/sony_evi_d70.yaml";
-  if (fs::exists(from_cwd)) return from_cwd.string();
-  throw std::runtime_error("no head profile: neither " + beside.string() + " nor " +
-                           from_cwd.string() + " exists; pass --head FILE (config/heads/*.yaml)");
+  if (!head.profile_given && fs::exists(from_cwd)) return from_cwd.string();
+  throw std::runtime_error(
+      config_file + ": head.profile: " + head.profile + " does not exist" +
+      (head.profile_given ? "" : " (the default; nor does " + from_cwd.string() + ")") +
+      "; name a profile (config/heads/*.yaml) there or pass --head FILE");
 }
 
 ReplayPlanner::ReplayPlanner(const ptz::HeadModel& head, const planner::PlannerConfig& config)

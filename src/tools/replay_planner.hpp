@@ -7,16 +7,20 @@
 #include <memory>
 #include <string>
 
+#include "sightline/config/daemon_head_config.hpp"
 #include "sightline/perception/frame_pipeline.hpp"
 #include "sightline/planner/waypoint_planner.hpp"
 #include "sightline/ptz/head_model.hpp"
 
 namespace sightline::tools {
 
-// The head profile replay uses: `head_file` when given, else heads/sony_evi_d70.yaml next to
-// the --config file, else config/heads/sony_evi_d70.yaml from the working directory. Throws
-// with what was tried when none exists.
-std::string replay_head_profile(const std::string& head_file, const std::string& config_file);
+// The head profile replay uses: `head_file` (--head) when given, else the config's
+// head.profile (already resolved against the config's folder), as the daemon does. A config that
+// does not name one and sits outside the tree (a copy in out/) falls back to
+// config/heads/sony_evi_d70.yaml from the working directory. Throws naming head.profile and
+// what was tried when none exists.
+std::string replay_head_profile(const std::string& head_file, const config::DaemonHeadConfig& head,
+                                const std::string& config_file);
 
 class ReplayPlanner {
  public:

@@ -38,10 +38,18 @@ class ReplayPlannerEndToEnd : public ::testing::Test {
   static std::string head_file() {
     return std::string(SIGHTLINE_SOURCE_DIR) + "/config/heads/sony_evi_d70.yaml";
   }
-  static int replay(const fs::path& out, const std::string& extra) {
+  static int replay(const fs::path& out, const std::string& extra,
+                    const std::string& config = std::string(SIGHTLINE_SOURCE_DIR) +
+                                                "/config/sightline.yaml") {
     return run_quiet(bin() + " replay --pcap " + sim() + "/scan.pcap --odom " + sim() +
-                     "/odom.tum --config " + SIGHTLINE_SOURCE_DIR +
-                     "/config/sightline.yaml --out " + out.string() + " " + extra);
+                     "/odom.tum --config " + config + " --out " + out.string() + " " + extra);
+  }
+  // A config of its own folder that only names the head profile (relative to that folder).
+  static std::string config_naming_head(const std::string& name, const std::string& profile) {
+    const fs::path file = dir_ / name / "sightline.yaml";
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << "head:\n  profile: " << profile << "\n";
+    return file.string();
   }
   static inline fs::path dir_;
 };
@@ -91,6 +99,31 @@ TEST_F(ReplayPlannerEndToEnd, UniqueProposalsAreReachableAndNotAlreadyObserved) 
   const json summary = json::parse(summary_in);
   EXPECT_EQ(summary["proposals"].get<std::size_t>(), unique.size());
   EXPECT_EQ(summary["proposals_skipped"].get<std::size_t>(), skipped.size());
+}
+
+// Without --head, replay plans for the head the config names, as the daemon would drive it.
+TEST_F(ReplayPlannerEndToEnd, TheConfigsHeadProfileIsUsedWithoutHeadOption) {
+  const fs::path pelco = fs::path(SIGHTLINE_SOURCE_DIR) / "config/heads/generic_pelco_d.yaml";
+  fs::create_directories(dir_ / "pelco_config/heads");
+  fs::copy_file(pelco, dir_ / "pelco_config/heads/pelco.yaml");
+  const fs::path out = dir_ / "pelco";
+  ASSERT_EQ(replay(out, "", config_naming_head("pelco_config", "heads/pelco.yaml")), 0);
+  std::ifstream summary_in(out / "summary.json");
+  const json summary = json::parse(summary_in);
+  EXPECT_EQ(fs::path(summary["head"].get<std::string>()), dir_ / "pelco_config/heads/pelco.yaml");
+  const sightline::ptz::HeadModel head = sightline::config::load_head_config(pelco).model;
+  const std::vector<json> unique = read_jsonl(out / "proposals.jsonl");
+  ASSERT_GE(unique.size(), 1U);
+  for (const json& p : unique) {
+    EXPECT_GE(p["zoom"].get<double>(), head.zoom_min);
+    EXPECT_LE(p["zoom"].get<double>(), head.zoom_max);
+  }
+}
+
+TEST_F(ReplayPlannerEndToEnd, AMissingConfigHeadProfileFailsWithoutOutput) {
+  const fs::path out = dir_ / "absent_config_head";
+  EXPECT_NE(replay(out, "", config_naming_head("absent_config", "heads/absent.yaml")), 0);
+  EXPECT_FALSE(fs::exists(out / "proposals.jsonl"));
 }
 
 TEST_F(ReplayPlannerEndToEnd, MissingHeadProfileFailsWithoutOutput) {
