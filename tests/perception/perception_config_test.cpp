@@ -1,5 +1,5 @@
 // The perception: section: the shipped sightline.yaml holds the code defaults (Table 1 but for the
-// tuned cluster filters) but for a tuned range image and ground bend, config/table1.yaml the
+// tuned cluster filters) except for a tuned range image and ground bend, config/table1.yaml the
 // paper's image and filters; the files parse, and bad values or unknown keys are errors naming
 // the file, line and key.
 #include <gtest/gtest.h>
