@@ -11,6 +11,9 @@ range of the LiDAR's range at five events divided by the static camera's range:
   (p) >= MIN_RETURNS range-image pixels on the artifact in one frame;
   (g) >= MIN_RETURNS of those pixels not labelled ground;
   (c) the first cluster of any kind (passed or rejected) within 0.3 m of its box;
+  (f) the first cluster that passed the filters within 0.3 m of its box;
+  (s) the first proposal within 0.3 m of its box, also one the planner skipped
+      (skipped_proposals.jsonl);
   (d) the first proposal (the evaluation's, found artifacts only);
   (e) its distance when the mission starts.
 (a) and (b) come from the simulator's visibility.json (returns per object per revolution), (p)
@@ -45,7 +48,10 @@ def mission_ratios(mission, min_returns, window):
     truth = json.loads((mission / "sim" / "truth.json").read_text())
     visible = json.loads((mission / "sim" / "visibility.json").read_text())["per_revolution"]
     metrics = json.loads((mission / "report" / "metrics.json").read_text())
-    clusters = [json.loads(line) for line in (mission / "replay" / "full" / "clusters.jsonl").open()]
+    run = mission / "replay" / "full"
+    clusters = [json.loads(line) for line in (run / "clusters.jsonl").open()]
+    proposals = [json.loads(line) for name in ("proposals.jsonl", "skipped_proposals.jsonl")
+                 if (run / name).exists() for line in (run / name).open()]
     pixels_file = mission / "replay" / "full" / "artifact_pixels.jsonl"
     pixels = [json.loads(line) for line in pixels_file.open()] if pixels_file.exists() else []
     poses = truth["path"]["poses"]
@@ -91,6 +97,11 @@ def mission_ratios(mission, min_returns, window):
             "g_not_ground": first_frame(lambda a: a["pixels"] - a["ground"]),
             "c_cluster": next((f["t"] for f in clusters if any(
                 box_distance(obj, c["center_world"]) <= 0.3 for c in f["clusters"])), None),
+            "f_passed": next((f["t"] for f in clusters if any(
+                c["passed"] and box_distance(obj, c["center_world"]) <= 0.3
+                for c in f["clusters"])), None),
+            "s_proposed": min((p["t"] for p in proposals
+                               if box_distance(obj, p["center_world"]) <= 0.3), default=None),
         }
         for name, t in events.items():
             if t is not None:
@@ -116,8 +127,8 @@ def main():
         group = (scene, f"{first}-{first + 2}")
         for name, values in mission_ratios(mission, args.min_returns, args.window).items():
             pooled[group][name].extend(values)
-    columns = ["a_window", "b_revolution", "p_pixels", "g_not_ground", "c_cluster", "d_proposal",
-               "e_start"]
+    columns = ["a_window", "b_revolution", "p_pixels", "g_not_ground", "c_cluster", "f_passed",
+               "s_proposed", "d_proposal", "e_start"]
     print("scene  seeds  artifacts  " + "  ".join(columns))
     for (scene, seeds), r in sorted(pooled.items()):
         cells = [f"{statistics.median(r[c]):.2f}" if r[c] else "-" for c in columns]
