@@ -77,6 +77,9 @@ planner:
   frustum_rays_h: 64           # rays cast across the camera view when marking it observed
   frustum_rays_v: 36           # ... and down it
   frustum_max_range_m: 40.0    # marking stops here even if the LiDAR saw farther [m]
+  observed_fov_fraction: 0.5   # share of the view's width and height, about its centre, that a
+                               # capture marks observed: objects near the edge of a view aimed at
+                               # another get their own look (1 = the whole frame)
   mark_band_m: 1.0             # depth band in front of the seen surface that is marked too [m]
   resolved_range_wide_m: 3.5   # a capture observes surfaces up to this range at the widest zoom,
                                # farther in proportion to the magnification [m]

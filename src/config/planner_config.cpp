@@ -37,6 +37,7 @@ planner::PlannerConfig parse_planner_config(Section s) {
   c.frustum_rays_h = static_cast<int>(s.integer("frustum_rays_h", c.frustum_rays_h, 1, 1024));
   c.frustum_rays_v = static_cast<int>(s.integer("frustum_rays_v", c.frustum_rays_v, 1, 1024));
   c.frustum_max_range_m = s.number("frustum_max_range_m", c.frustum_max_range_m, 0.1, 1000.0);
+  c.observed_fov_fraction = s.number("observed_fov_fraction", c.observed_fov_fraction, 0.01, 1.0);
   c.mark_band_m = s.number("mark_band_m", c.mark_band_m, 0.0, 100.0);
   c.resolved_range_wide_m = s.number("resolved_range_wide_m", c.resolved_range_wide_m, 0.1, 1000.0);
   c.resolved_object_size_m =

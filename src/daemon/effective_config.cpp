@@ -60,6 +60,7 @@ void print_effective_config(const config::SightlineConfig& c) {
              p.image_fraction, p.min_unobserved_voxels, p.max_range_m);
   fmt::print("  frustum_rays_h: {}\n  frustum_rays_v: {}\n  frustum_max_range_m: {}\n",
              p.frustum_rays_h, p.frustum_rays_v, p.frustum_max_range_m);
+  fmt::print("  observed_fov_fraction: {}\n", p.observed_fov_fraction);
   fmt::print("  mark_band_m: {}\n  resolved_range_wide_m: {}\n  resolved_object_size_m: {}\n",
              p.mark_band_m, p.resolved_range_wide_m, p.resolved_object_size_m);
   fmt::print("  map: {{voxel_size_m: {}, capacity: {}, evict_fraction: {}}}\n", p.map.voxel_size_m,

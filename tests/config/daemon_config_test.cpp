@@ -38,6 +38,7 @@ void expect_default_planner(const planner::PlannerConfig& p) {
   EXPECT_EQ(p.frustum_rays_h, d.frustum_rays_h);
   EXPECT_EQ(p.frustum_rays_v, d.frustum_rays_v);
   EXPECT_EQ(p.frustum_max_range_m, d.frustum_max_range_m);
+  EXPECT_EQ(p.observed_fov_fraction, d.observed_fov_fraction);
   EXPECT_EQ(p.mark_band_m, d.mark_band_m);
   EXPECT_EQ(p.resolved_range_wide_m, d.resolved_range_wide_m);
   EXPECT_EQ(p.resolved_object_size_m, d.resolved_object_size_m);
@@ -61,6 +62,7 @@ TEST(PlannerConfig, ReadsEveryKey) {
       parse(
           "planner:\n  image_fraction: 0.3\n  min_unobserved_voxels: 9\n  max_range_m: 30\n"
           "  frustum_rays_h: 16\n  frustum_rays_v: 8\n  frustum_max_range_m: 20\n"
+          "  observed_fov_fraction: 0.75\n"
           "  mark_band_m: 0.5\n  resolved_range_wide_m: 5\n  resolved_object_size_m: 0.3\n"
           "  map: {voxel_size_m: 0.1, capacity: 4096, evict_fraction: 0.25}\n"
           "  queue: {capacity: 8, stale_after_s: 3, order: oldest_first, merge_margin_deg: 2}\n")
@@ -71,6 +73,7 @@ TEST(PlannerConfig, ReadsEveryKey) {
   EXPECT_EQ(p.frustum_rays_h, 16);
   EXPECT_EQ(p.frustum_rays_v, 8);
   EXPECT_EQ(p.frustum_max_range_m, 20.0);
+  EXPECT_EQ(p.observed_fov_fraction, 0.75);
   EXPECT_EQ(p.mark_band_m, 0.5);
   EXPECT_EQ(p.resolved_range_wide_m, 5.0);
   EXPECT_EQ(p.resolved_object_size_m, 0.3);

@@ -11,7 +11,8 @@ namespace {
 
 TEST(PlannerAllocation, PlanNextAndMarkDoNotAllocate) {
   PlannerConfig config;
-  config.map.capacity = 256;  // small, so eviction passes run inside the measured part too
+  config.map.capacity = 256;           // small, so eviction passes run inside the measured part too
+  config.observed_fov_fraction = 1.0;  // ... marking the whole frame
   config.queue.capacity = 8;
   WaypointPlanner planner(test::fast_visca_head(), config);
   const auto wall = [](const Eigen::Vector3d&) { return 12.0; };

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
 #include <vector>
 
@@ -58,6 +59,7 @@ PlannerConfig test_config() {
   c.frustum_rays_h = 48;
   c.frustum_rays_v = 32;
   c.resolved_range_wide_m = 1000.0;  // these tests are about the view's geometry, not resolution
+  c.observed_fov_fraction = 1.0;     // ... of the whole frame
   return c;
 }
 
@@ -151,6 +153,39 @@ TEST(WaypointPlanner, AViewZoomedForALargeObjectDoesNotResolveASmallOneBehindIt)
   ASSERT_NEAR(w.center_world.y(), 0.9, 1e-9);
   planner.mark_observed(Eigen::Isometry3d::Identity(), w.pose, world, 0.5);
   EXPECT_EQ(planner.plan(proposal_of(small, 0.6)).skip, SkipReason::kAlreadyObserved);
+}
+
+TEST(WaypointPlanner, AnObjectNearTheEdgeOfAViewAimedAtAnotherGetsItsOwnLook) {
+  // A wide view for a 1 m box at 8 m (image_fraction 0.15: about 48 deg across) also holds a
+  // box 15.5-20.6 deg to the side, near its edge, and one 5-10 deg to the other side.
+  const Box target{{8, 0, 0}, {1.0, 1.0, 1.0}};
+  const Box near_edge{{8, 2.6, 0}, {0.6, 0.6, 0.6}};
+  const Box near_centre{{8, -1.0, 0}, {0.6, 0.6, 0.6}};
+  World world{{target, near_edge, near_centre}};
+  for (const double fraction : {1.0, 0.5}) {
+    PlannerConfig config = test_config();
+    config.image_fraction = 0.15;
+    config.observed_fov_fraction = fraction;
+    WaypointPlanner planner(test::fast_visca_head(), config);
+    ASSERT_TRUE(planner.plan(proposal_of(target, 0.0)).unique());
+    Waypoint w;
+    ASSERT_TRUE(planner.next(0.1, w));
+    const double hfov = ptz::hfov_deg_at_zoom(planner.head(), w.pose.zoom);
+    constexpr double kDeg = 3.14159265358979323846 / 180.0;
+    const double central_half_deg = std::atan(0.5 * std::tan(hfov / 2.0 * kDeg)) / kDeg;
+    ASSERT_GT(hfov / 2.0, 21.0);        // the edge box lies inside the frame
+    ASSERT_LT(central_half_deg, 15.0);  // ... but outside its central half
+    ASSERT_GT(central_half_deg, 10.0);  // the other box inside it
+    planner.mark_observed(Eigen::Isometry3d::Identity(), w.pose, world, 0.2);
+    EXPECT_EQ(planner.plan(proposal_of(near_centre, 0.3)).skip, SkipReason::kAlreadyObserved)
+        << "fraction " << fraction;
+    const PlanResult edge = planner.plan(proposal_of(near_edge, 0.3));
+    if (fraction == 1.0) {
+      EXPECT_EQ(edge.skip, SkipReason::kAlreadyObserved);
+    } else {
+      EXPECT_TRUE(edge.unique()) << skip_reason_name(edge.skip);
+    }
+  }
 }
 
 TEST(WaypointPlanner, NoObservedObjectIsRevisitedOverManyFrames) {

@@ -26,6 +26,10 @@ struct PlannerConfig {
   int frustum_rays_h = 64;        // rays cast across the view when marking
   int frustum_rays_v = 36;
   double frustum_max_range_m = 40.0;  // marking stops here even if the LiDAR saw farther
+  // Share of the view's width and height, about its centre, whose voxels a capture marks. An
+  // object near the edge of a view aimed at another may be cut off or blurred by the slew, and
+  // the detector is weakest there; it gets a look of its own. 1 marks the whole frame.
+  double observed_fov_fraction = 0.5;
   // Depth band in front of the LiDAR surface that is marked too. The skip test looks at
   // surfaces only; marking all free space (a huge band) costs map capacity and would make an
   // object that later walks into seen-empty space look observed.
@@ -140,9 +144,10 @@ void WaypointPlanner::mark_observed(const Eigen::Isometry3d& T_world_lidar,
   const double resolved_m = config_.resolved_range_wide_m * magnification;
   const int nh = std::max(config_.frustum_rays_h, 1);
   const int nv = std::max(config_.frustum_rays_v, 1);
-  // Rays through a regular grid on the image plane (tangent space), so they cover it evenly.
-  const double th = std::tan(hfov / 2.0);
-  const double tv = std::tan(vfov / 2.0);
+  // Rays through a regular grid on the central observed_fov_fraction of the image plane
+  // (tangent space), so they cover it evenly.
+  const double th = config_.observed_fov_fraction * std::tan(hfov / 2.0);
+  const double tv = config_.observed_fov_fraction * std::tan(vfov / 2.0);
   for (int i = 0; i < nh; ++i) {
     const double u = nh == 1 ? 0.0 : th * (2.0 * i / (nh - 1) - 1.0);
     for (int j = 0; j < nv; ++j) {
