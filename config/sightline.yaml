@@ -156,6 +156,8 @@ perception:
     points_max: 5000          # n_max
     points_full_range_m: 3.0  # beyond this n_min falls as (this / range)^2 (0 = fixed n_min) [m]
     points_min_far: 10        # ... but never below this many pixels
+    volume_full_range_m: 5.0  # beyond this V_min falls as (this / range)^2 (0 = fixed V_min) [m]
+    volume_min_far_m3: 0.0005 # ... but never below this [m^3]; a far rope coil shows 0.0001-0.0009
     normal_std_min: 0.2       # sigma: flat walls have less spread of their unit normals (Table 1:
                               # 0.01, which every wall patch exceeds at 8 mm range noise)
     normal_std_max: 0.999     # more spread means no normals at all: a sliver (1 = off)

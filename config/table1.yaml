@@ -19,6 +19,7 @@ perception:
     normal_std_min: 0.01      # sigma
     points_full_range_m: 0.0  # no range-scaled point minimum
     points_min_far: 0
+    volume_full_range_m: 0.0  # no range-scaled volume minimum
     normal_std_max: 1.0       # no ceiling on the normal spread
     intensity_mean_min: 0.0   # no mean-intensity floor
     height_max_m: 0.0         # no height limit

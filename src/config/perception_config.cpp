@@ -99,6 +99,12 @@ void parse_filters(Section s, FilterOptions& f) {
   f.points_full_range_m = s.number("points_full_range_m", f.points_full_range_m, 0.0, 1000.0);
   f.points_min_far = count(s, "points_min_far", f.points_min_far, 0, 10'000'000);
   if (f.points_min_far > f.points_min) s.fail("points_min_far", "must be <= points_min");
+  f.volume_full_range_m = s.number("volume_full_range_m", f.volume_full_range_m, 0.0, 1000.0);
+  f.volume_min_far_m3 = s.number("volume_min_far_m3", f.volume_min_far_m3, 0.0, 1000.0);
+  if (f.volume_min_far_m3 > f.volume_min_m3) {  // the floor would lift V_min far away
+    if (s.has("volume_min_far_m3")) s.fail("volume_min_far_m3", "must be <= volume_min_m3");
+    f.volume_min_far_m3 = f.volume_min_m3;  // the default floor under a lower V_min
+  }
   f.normal_std_max = s.number("normal_std_max", f.normal_std_max, 0.0, 1.0);
   if (f.normal_std_max < f.normal_std_min) s.fail("normal_std_max", "must be >= normal_std_min");
   f.intensity_mean_min = s.number("intensity_mean_min", f.intensity_mean_min, 0.0, 255.0);

@@ -71,6 +71,8 @@ const std::array kFields = {
     SIGHTLINE_FIELD("perception.filters.normal_std_min", filter.normal_std_min),
     SIGHTLINE_FIELD("perception.filters.points_full_range_m", filter.points_full_range_m),
     SIGHTLINE_FIELD("perception.filters.points_min_far", filter.points_min_far),
+    SIGHTLINE_FIELD("perception.filters.volume_full_range_m", filter.volume_full_range_m),
+    SIGHTLINE_FIELD("perception.filters.volume_min_far_m3", filter.volume_min_far_m3),
     SIGHTLINE_FIELD("perception.filters.normal_std_max", filter.normal_std_max),
     SIGHTLINE_FIELD("perception.filters.intensity_mean_min", filter.intensity_mean_min),
     SIGHTLINE_FIELD("perception.filters.height_max_m", filter.height_max_m),

@@ -1,7 +1,7 @@
 // The cluster filters on small constructed clusters with known answers: the paper's bounds, the
-// range-scaled point minimum, the normal-spread ceiling, the mean-intensity floor, the height
-// limit, the thickness floor and the tall-and-smooth test, each off with the paper's values. Plus
-// the statistics ClusterAnalyzer derives for them.
+// range-scaled point and volume minima, the normal-spread ceiling, the mean-intensity floor, the
+// height limit, the thickness floor and the tall-and-smooth test, each off with the paper's values.
+// Plus the statistics ClusterAnalyzer derives for them.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -24,6 +24,7 @@ FilterOptions table1() {
   o.normal_std_min = 0.01;
   o.points_full_range_m = 0.0;
   o.points_min_far = 0;
+  o.volume_full_range_m = 0.0;
   o.normal_std_max = 1.0;
   o.intensity_mean_min = 0.0;
   o.height_max_m = 0.0;
@@ -76,6 +77,7 @@ TEST(ClusterFilters, PaperValuesLeaveTheAdditionsOff) {
   c.extent_world.z() = 2.5F;  // ... no height limit
   EXPECT_EQ(apply_filters(paper, c), RejectedBy::kNone);
   EXPECT_EQ(points_min_at(paper, 1000.0), 50U);
+  EXPECT_DOUBLE_EQ(volume_min_at(paper, 1000.0), 0.01);
 }
 
 TEST(ClusterFilters, PointMinimumFallsWithRangeSquaredDownToTheFloor) {
@@ -97,6 +99,28 @@ TEST(ClusterFilters, PointMinimumFallsWithRangeSquaredDownToTheFloor) {
   c.range_m = 2.0F;
   c.moments.points = 49;
   EXPECT_EQ(apply_filters(o, c), RejectedBy::kPoints);
+}
+
+TEST(ClusterFilters, VolumeMinimumFallsWithRangeSquaredDownToTheFloor) {
+  FilterOptions o = table1();
+  o.volume_min_m3 = 0.001;
+  o.volume_full_range_m = 5.0;
+  o.volume_min_far_m3 = 0.0005;
+  EXPECT_DOUBLE_EQ(volume_min_at(o, 2.0), 0.001);  // nearer than the full range: V_min
+  EXPECT_DOUBLE_EQ(volume_min_at(o, 5.0), 0.001);
+  EXPECT_NEAR(volume_min_at(o, 6.0), 0.001 * 25.0 / 36.0, 1e-12);
+  EXPECT_DOUBLE_EQ(volume_min_at(o, 10.0), 0.0005);  // 0.00025: the floor
+  // A rope coil's slice 7 m away passes; the same box 3 m away is a speck of rock.
+  Cluster c = object_like();
+  c.moments.points = 60;
+  c.volume_m3 = 0.0006F;
+  c.range_m = 7.0F;
+  EXPECT_EQ(apply_filters(o, c), RejectedBy::kNone);
+  c.volume_m3 = 0.0004F;
+  EXPECT_EQ(apply_filters(o, c), RejectedBy::kVolume);
+  c.volume_m3 = 0.0006F;
+  c.range_m = 3.0F;
+  EXPECT_EQ(apply_filters(o, c), RejectedBy::kVolume);
 }
 
 TEST(ClusterFilters, NormalSpreadCeilingMeanIntensityFloorAndHeightLimit) {

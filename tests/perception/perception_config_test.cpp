@@ -49,6 +49,8 @@ TEST(PerceptionConfig, TheShippedFileHoldsTheDefaults) {
   EXPECT_DOUBLE_EQ(p.filter.normal_std_min, defaults.normal_std_min);
   EXPECT_DOUBLE_EQ(p.filter.points_full_range_m, defaults.points_full_range_m);
   EXPECT_EQ(p.filter.points_min_far, defaults.points_min_far);
+  EXPECT_DOUBLE_EQ(p.filter.volume_full_range_m, defaults.volume_full_range_m);
+  EXPECT_DOUBLE_EQ(p.filter.volume_min_far_m3, defaults.volume_min_far_m3);
   EXPECT_DOUBLE_EQ(p.filter.normal_std_max, defaults.normal_std_max);
   EXPECT_DOUBLE_EQ(p.filter.intensity_mean_min, defaults.intensity_mean_min);
   EXPECT_DOUBLE_EQ(p.filter.height_max_m, defaults.height_max_m);
@@ -86,6 +88,7 @@ TEST(PerceptionConfig, TableOneFileHoldsThePapersFilters) {
   EXPECT_DOUBLE_EQ(f.normal_std_min, 0.01);
   // The additions are off: the filters are exactly the paper's three.
   EXPECT_DOUBLE_EQ(f.points_full_range_m, 0.0);  // 50 points at every range
+  EXPECT_DOUBLE_EQ(f.volume_full_range_m, 0.0);  // 0.01 m^3 at every range
   EXPECT_DOUBLE_EQ(f.normal_std_max, 1.0);
   EXPECT_DOUBLE_EQ(f.intensity_mean_min, 0.0);
   EXPECT_DOUBLE_EQ(f.height_max_m, 0.0);
@@ -118,6 +121,15 @@ TEST(PerceptionConfig, ErrorsNameFileLineAndKey) {
       error_of("perception:\n  filters:\n    points_min: 20\n    points_min_far: 30\n");
   EXPECT_NE(far.find("test.yaml:4"), std::string::npos) << far;
   EXPECT_NE(far.find("perception.filters.points_min_far"), std::string::npos) << far;
+  const std::string volume_far =
+      error_of("perception:\n  filters:\n    volume_min_m3: 0.001\n    volume_min_far_m3: 0.002\n");
+  EXPECT_NE(volume_far.find("test.yaml:4"), std::string::npos) << volume_far;
+  EXPECT_NE(volume_far.find("perception.filters.volume_min_far_m3"), std::string::npos)
+      << volume_far;
+  // A lower V_min alone is no error: the default far floor follows it down.
+  const SightlineConfig low = parse_config(
+      Section::load_string("perception:\n  filters:\n    volume_min_m3: 0.0002\n", "test.yaml"));
+  EXPECT_DOUBLE_EQ(low.perception.filter.volume_min_far_m3, 0.0002);
   const std::string ceiling = error_of("perception:\n  filters:\n    normal_std_max: 0.1\n");
   EXPECT_NE(ceiling.find("perception.filters.normal_std_max"), std::string::npos) << ceiling;
   const std::string height = error_of("perception:\n  filters:\n    height_max_m: -1\n");

@@ -65,6 +65,10 @@ void finish_statistics(const Eigen::Isometry3f& world_from_lidar, Cluster& clust
 // points_full_range_m, never below points_min_far.
 std::uint32_t points_min_at(const FilterOptions& options, double range_m);
 
+// The volume minimum at `range_m`: volume_min_m3, scaled by (volume_full_range_m / range)^2
+// beyond volume_full_range_m, never below volume_min_far_m3.
+double volume_min_at(const FilterOptions& options, double range_m);
+
 // Which filter rejects a cluster with these statistics (kNone: it passes). Checked in order:
 // points; volume (the box tests: volume, then height); normals (the surface tests: normal
 // spread in [normal_std_min, normal_std_max], then mean intensity). The names stay the three

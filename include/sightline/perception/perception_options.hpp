@@ -89,6 +89,13 @@ struct FilterOptions {
   // below points_min_far. 0 keeps points_min at every range (Table 1).
   double points_full_range_m = 3.0;
   std::uint32_t points_min_far = 10;
+  // Range-scaled volume minimum, for a like reason: far away the LiDAR sees a thinner slice of
+  // an object (fewer rows, its foot gone to ground), so the box of its points shrinks; a rope
+  // coil 7 m away fills 0.0001-0.0009 m^3. Beyond volume_full_range_m the minimum is
+  // volume_min_m3 * (volume_full_range_m / range)^2, but never below volume_min_far_m3. 0 keeps
+  // volume_min_m3 at every range (Table 1).
+  double volume_full_range_m = 5.0;
+  double volume_min_far_m3 = 0.0005;
   // Upper bound on the normal spread: a cluster above it has (almost) no usable normals, a
   // sliver one pixel wide, which says nothing about its shape. 1 = off (Table 1).
   double normal_std_max = 0.999;

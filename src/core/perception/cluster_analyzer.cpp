@@ -64,10 +64,18 @@ std::uint32_t points_min_at(const FilterOptions& o, double range_m) {
   return std::max(o.points_min_far, std::min(o.points_min, static_cast<std::uint32_t>(scaled)));
 }
 
+double volume_min_at(const FilterOptions& o, double range_m) {
+  if (!(o.volume_full_range_m > 0.0) || !(range_m > o.volume_full_range_m)) return o.volume_min_m3;
+  const double scale = o.volume_full_range_m / range_m;
+  return std::max(o.volume_min_far_m3, o.volume_min_m3 * scale * scale);
+}
+
 RejectedBy apply_filters(const FilterOptions& o, const Cluster& c) {
   const std::uint32_t points = c.moments.points;
   if (points < points_min_at(o, c.range_m) || points > o.points_max) return RejectedBy::kPoints;
-  if (c.volume_m3 < o.volume_min_m3 || c.volume_m3 > o.volume_max_m3) return RejectedBy::kVolume;
+  if (c.volume_m3 < volume_min_at(o, c.range_m) || c.volume_m3 > o.volume_max_m3) {
+    return RejectedBy::kVolume;
+  }
   if (o.height_max_m > 0.0 && c.extent_world.z() > o.height_max_m) return RejectedBy::kVolume;
   if (c.thickness_ratio < o.thickness_ratio_min) return RejectedBy::kVolume;  // a flat patch
   if (!(c.normal_std > o.normal_std_min) || c.normal_std > o.normal_std_max) {
