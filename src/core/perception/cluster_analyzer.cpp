@@ -57,17 +57,29 @@ void finish_statistics(const Eigen::Isometry3f& world_from_lidar, Cluster& c) {
   c.range_m = c.center_lidar.norm();
 }
 
+namespace {
+
+// (full_range / range)^2 beyond full_range_m, else 1 (and always 1 when full_range_m is 0): how
+// a far object's pixel count and visible volume shrink.
+double far_falloff(double full_range_m, double range_m) {
+  if (!(full_range_m > 0.0) || !(range_m > full_range_m)) return 1.0;
+  const double scale = full_range_m / range_m;
+  return scale * scale;
+}
+
+}  // namespace
+
 std::uint32_t points_min_at(const FilterOptions& o, double range_m) {
-  if (!(o.points_full_range_m > 0.0) || !(range_m > o.points_full_range_m)) return o.points_min;
-  const double scale = o.points_full_range_m / range_m;
-  const double scaled = std::ceil(o.points_min * scale * scale);
+  const double falloff = far_falloff(o.points_full_range_m, range_m);
+  if (falloff >= 1.0) return o.points_min;
+  const double scaled = std::ceil(o.points_min * falloff);
   return std::max(o.points_min_far, std::min(o.points_min, static_cast<std::uint32_t>(scaled)));
 }
 
 double volume_min_at(const FilterOptions& o, double range_m) {
-  if (!(o.volume_full_range_m > 0.0) || !(range_m > o.volume_full_range_m)) return o.volume_min_m3;
-  const double scale = o.volume_full_range_m / range_m;
-  return std::max(o.volume_min_far_m3, o.volume_min_m3 * scale * scale);
+  const double falloff = far_falloff(o.volume_full_range_m, range_m);
+  if (falloff >= 1.0) return o.volume_min_m3;
+  return std::max(o.volume_min_far_m3, o.volume_min_m3 * falloff);
 }
 
 RejectedBy apply_filters(const FilterOptions& o, const Cluster& c) {
