@@ -126,10 +126,11 @@ TEST(GroundRemoval, PitchedAndRolledSensorUsesTheGravityDirection) {
 // options are checked in perception_config_test.
 TEST(GroundRemoval, AccumulatedNoisyTunnelMeetsTheTargets) {
   const test::TunnelGroundShares s = test::tunnel_ground_shares(PerceptionOptions{});
+  test::print_shares("code defaults", s);
   ASSERT_GT(s.floor, 10000);
   ASSERT_GT(s.wall, 10000);
-  EXPECT_GE(double(s.floor_ground) / s.floor, 0.95);
-  EXPECT_LE(double(s.wall_ground) / s.wall, 0.02);
+  EXPECT_GE(s.floor_share(), 0.95);
+  EXPECT_LE(s.wall_share(), 0.02);
 }
 
 }  // namespace

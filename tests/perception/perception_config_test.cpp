@@ -66,10 +66,11 @@ TEST(PerceptionConfig, TheShippedGroundRemovalMeetsTheTunnelTargets) {
       load_config(std::string(SIGHTLINE_SOURCE_DIR) + "/config/sightline.yaml");
   const perception::test::TunnelGroundShares s =
       perception::test::tunnel_ground_shares(c.perception);
+  perception::test::print_shares("config/sightline.yaml", s);
   ASSERT_GT(s.floor, 10000);
   ASSERT_GT(s.wall, 10000);
-  EXPECT_GE(double(s.floor_ground) / s.floor, 0.95);
-  EXPECT_LE(double(s.wall_ground) / s.wall, 0.02);
+  EXPECT_GE(s.floor_share(), 0.95);
+  EXPECT_LE(s.wall_share(), 0.02);
 }
 
 TEST(PerceptionConfig, TableOneFileHoldsThePapersFilters) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "sightline/perception/frame_pipeline.hpp"
 #include "sightline/perception/synthetic_tunnel.hpp"
@@ -15,7 +16,15 @@ namespace sightline::perception::test {
 struct TunnelGroundShares {
   int floor = 0, floor_ground = 0;  // floor pixels (not the wall foot), and those labelled ground
   int wall = 0, wall_ground = 0;    // wall pixels above 10 cm, and those labelled ground
+  double floor_share() const { return floor > 0 ? double(floor_ground) / floor : 0.0; }
+  double wall_share() const { return wall > 0 ? double(wall_ground) / wall : 0.0; }
 };
+
+// Prints the shares, so the figures docs/perception.md quotes come from a run of the test.
+inline void print_shares(const char* options, const TunnelGroundShares& s) {
+  std::printf("%s: %.1f %% of %d floor pixels ground, %.2f %% of %d wall pixels\n", options,
+              100.0 * s.floor_share(), s.floor, 100.0 * s.wall_share(), s.wall);
+}
 
 inline TunnelGroundShares tunnel_ground_shares(const PerceptionOptions& options) {
   SyntheticTunnelOptions tunnel;
