@@ -113,6 +113,7 @@ MemoryEstimate estimate_memory(const SightlineConfig& c) {
        "perception.accumulation.window_scans, perception.accumulation.max_points_per_scan",
        static_cast<std::size_t>(p.accumulation.window_scans) * p.accumulation.max_points_per_scan *
            sizeof(CloudPoint)},
+      {"perception.deskew_grid", "(fixed size)", DeskewGrid::memory_bytes()},
       {"perception.images", image, image_bytes(p)},
       {"perception.ground", image + ", perception.ground.max_baseline_rows", ground_bytes(p)},
       {"perception.smoothing", "perception.projection.cols, perception.images.smooth_kernel_size",

@@ -44,3 +44,6 @@ endif()
 sightline_test(perception_pose_gate_test
   SOURCES pose_gate_test.cpp
   LIBS sightline::sightline_perception)
+sightline_test(perception_deskew_grid_test
+  SOURCES deskew_grid_test.cpp
+  LIBS sightline::sightline_perception)

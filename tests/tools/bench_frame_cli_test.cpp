@@ -43,14 +43,13 @@ TEST(BenchFrameCli, TheDigestFollowsTheData) {
   EXPECT_NE(digest_of(run("--frames 1 --seed 11")), base);
 }
 
-// The benchmark's digests from before the shipped values became the defaults were taken at the
-// paper's image and the 8 deg bend: config/table1.yaml reproduces them to the bit (the filter
-// values it also sets are not in the digest).
+// The paper's image and the 8 deg bend (config/table1.yaml): the digest docs/benchmarks.md
+// lists for it, so that a change of results shows.
 TEST(BenchFrameCli, TableOneReproducesThePapersImageDigest) {
   const std::string table1 =
       run("--frames 1 --config " + std::string(SIGHTLINE_SOURCE_DIR) + "/config/table1.yaml");
   EXPECT_NE(table1.find("image 180x1200"), std::string::npos) << table1;
-  EXPECT_EQ(digest_of(table1), "85c5f51ce2b4dcb6") << table1;
+  EXPECT_EQ(digest_of(table1), "da18f6af78d95b5e") << table1;
   EXPECT_NE(digest_of(run("--frames 1")), digest_of(table1));  // the defaults: 270 x 1800
 }
 

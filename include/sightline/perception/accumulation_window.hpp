@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sightline/perception/cloud.hpp"
+#include "sightline/perception/deskew_grid.hpp"
 #include "sightline/perception/perception_options.hpp"
 #include "sightline/perception/pose.hpp"
 #include "sightline/perception/pose_buffer.hpp"
@@ -85,7 +86,10 @@ class AccumulationWindow {
   }
   const AccumulationCounters& counters() const { return counters_; }
   const TimedPose& last_admitted() const { return last_admitted_; }
-  std::size_t memory_bytes() const { return capacity_points() * sizeof(CloudPoint); }
+  std::size_t memory_bytes() const {
+    return capacity_points() * sizeof(CloudPoint) +
+           DeskewGrid::memory_bytes(deskew_grid_.capacity());
+  }
 
  private:
   struct Slot {
@@ -93,7 +97,11 @@ class AccumulationWindow {
     std::uint32_t count = 0;
   };
 
+  std::uint32_t deskew_into(const Scan& scan, std::size_t n, const PoseBuffer& poses,
+                            CloudPoint* out);
+
   AccumulationOptions options_;
+  DeskewGrid deskew_grid_;
   std::vector<CloudPoint> points_;  // world frame, window_scans slots of max_points_per_scan
   std::vector<Slot> slots_;
   std::uint32_t next_slot_ = 0;

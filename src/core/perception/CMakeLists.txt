@@ -5,6 +5,7 @@ sightline_library(sightline_perception
     tum_parser.cpp
     pose_buffer.cpp
     pose_gate.cpp
+    deskew_grid.cpp
     accumulation_window.cpp
     projection.cpp
     row_filler.cpp

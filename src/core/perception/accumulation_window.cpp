@@ -34,6 +34,47 @@ std::size_t AccumulationWindow::points() const {
   return n;
 }
 
+namespace {
+
+CloudPoint to_world(const LidarPoint& p, const Eigen::Matrix3f& rotation,
+                    const Eigen::Vector3d& translation) {
+  const Eigen::Vector3f local(p.x, p.y, p.z);
+  const Eigen::Vector3d world = (rotation * local).cast<double>() + translation;
+  return CloudPoint{static_cast<float>(world.x()), static_cast<float>(world.y()),
+                    static_cast<float>(world.z()), static_cast<float>(p.intensity)};
+}
+
+}  // namespace
+
+std::uint32_t AccumulationWindow::deskew_into(const Scan& scan, std::size_t n,
+                                              const PoseBuffer& poses, CloudPoint* out) {
+  // Each point at its own firing time: from the scan's pose grid, or for a point the grid
+  // cannot place, from the pose buffer itself (a point it has no pose for is dropped).
+  // The points come in time order, so one segment serves a run of them.
+  deskew_grid_.sample(poses, scan.start_time_s, scan.end_time_s);
+  DeskewSegment segment;
+  const LidarPoint* points = scan.points.data();
+  std::uint32_t count = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const LidarPoint& p = points[i];
+    CloudPoint& q = out[count];
+    q.intensity = static_cast<float>(p.intensity);
+    if (segment.holds(p.time_s) || deskew_grid_.segment_at(p.time_s, segment)) {
+      segment.to_world(p.time_s, p.x, p.y, p.z, q);
+      ++count;
+      continue;
+    }
+    TimedPose pose;
+    if (poses.query(p.time_s, pose) != PoseQueryStatus::kOk) {
+      ++counters_.points_without_pose;
+      continue;
+    }
+    q = to_world(p, pose.rotation.toRotationMatrix().cast<float>(), pose.position);
+    ++count;
+  }
+  return count;
+}
+
 Admission AccumulationWindow::offer(const Scan& scan, const PoseBuffer& poses,
                                     TimedPose& scan_pose) {
   ++counters_.scans_offered;
@@ -59,27 +100,15 @@ Admission AccumulationWindow::offer(const Scan& scan, const PoseBuffer& poses,
   const std::size_t n = std::min<std::size_t>(scan.points.size(), options_.max_points_per_scan);
   counters_.points_over_capacity += scan.points.size() - n;
 
-  // Without deskew every point takes the scan's end pose; with it, each its own firing pose
-  // (consecutive points often share a time, so the last transform is reused).
-  Eigen::Matrix3f rotation = scan_pose.rotation.toRotationMatrix().cast<float>();
-  Eigen::Vector3d translation = scan_pose.position;
-  double cached_time = scan.end_time_s;
-  for (std::size_t i = 0; i < n; ++i) {
-    const LidarPoint& p = scan.points[i];
-    if (options_.deskew && p.time_s != cached_time) {
-      TimedPose pose;
-      if (poses.query(p.time_s, pose) != PoseQueryStatus::kOk) {
-        ++counters_.points_without_pose;
-        continue;
-      }
-      rotation = pose.rotation.toRotationMatrix().cast<float>();
-      translation = pose.position;
-      cached_time = p.time_s;
+  if (options_.deskew) {
+    count = deskew_into(scan, n, poses, out);
+  } else {
+    // Every point takes the scan's end pose.
+    const Eigen::Matrix3f rotation = scan_pose.rotation.toRotationMatrix().cast<float>();
+    for (std::size_t i = 0; i < n; ++i) {
+      const LidarPoint& p = scan.points[i];
+      out[count++] = to_world(p, rotation, scan_pose.position);
     }
-    const Eigen::Vector3f local(p.x, p.y, p.z);
-    const Eigen::Vector3d world = (rotation * local).cast<double>() + translation;
-    out[count++] = CloudPoint{static_cast<float>(world.x()), static_cast<float>(world.y()),
-                              static_cast<float>(world.z()), static_cast<float>(p.intensity)};
   }
   slot.count = count;
   next_slot_ = (next_slot_ + 1) % static_cast<std::uint32_t>(slots_.size());
