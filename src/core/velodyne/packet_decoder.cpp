@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "sightline/velodyne/packet_layout.hpp"
+#include "sightline/velodyne/vector_clones.hpp"
 
 namespace sightline {
 namespace {
@@ -175,6 +176,7 @@ void PacketDecoder::decode_checked(std::span<const std::uint8_t> bytes, const Pa
 // without a branch, in loops the compiler vectorises, and the range gate only decides which
 // points are copied out. That costs less than scalar maths and a mispredicted branch per point.
 // `tail` holds the return type and the block's first firing.
+SIGHTLINE_VECTOR_CLONES
 void PacketDecoder::block_points(const BlockFrame& frame, const std::uint8_t* channels,
                                  std::uint32_t tail, BlockPoints& out) const {
   // The byte layout (3-byte stride) does not vectorise: gather it first.
