@@ -81,6 +81,8 @@ void HealthReport::add_head_metrics(StatsdBatcher& b) {
     counter(b, "ptz.moves", s_.head->moves.load(), last_ptz_moves_);
     counter(b, "ptz.errors", s_.head->errors.load(), last_ptz_errors_);
     counter(b, "ptz.reconnects", s_.head->reconnects.load(), last_ptz_reconnects_);
+    counter(b, "ptz.waypoints_dropped_at_relocalisation", s_.head->dropped_at_restart.load(),
+            last_ptz_dropped_at_restart_);
     b.gauge("ptz.waypoints_pending", static_cast<double>(s_.head->pending.load()));
     b.gauge("ptz.observed_voxels", static_cast<double>(s_.head->voxels.load()));
   }

@@ -4,7 +4,8 @@
 
 namespace sightline::daemon {
 
-void QueuedPoseSource::drain(DropOldestQueue<PoseSample>& queue) {
+bool QueuedPoseSource::drain(DropOldestQueue<PoseSample>& queue) {
+  bool relocalised = false;
   PoseSample p;
   while (queue.pop(p)) {
     perception::TimedPose pose;
@@ -18,11 +19,13 @@ void QueuedPoseSource::drain(DropOldestQueue<PoseSample>& queue) {
       case perception::PoseVerdict::kRelocalised:
         poses_.clear();
         for (const perception::TimedPose& p : gate_.new_track()) poses_.push(p);
+        relocalised = true;
         break;
       default:
         break;  // jumps, out of order, duplicates
     }
   }
+  return relocalised;
 }
 
 std::optional<perception::TimedPose> QueuedPoseSource::pose_at(double t_s) const {
@@ -73,7 +76,15 @@ void PtzWorker::on_settled(const mission::SettledView& view, drivers::CapturedFr
 
 bool PtzWorker::step(bool move) {
   bool busy = false;
-  poses_.drain(queues_.poses);
+  if (poses_.drain(queues_.poses)) {
+    const std::size_t queued = head_step_->planner().queue().size();
+    head_step_->restart_track(timeline_.now_s());
+    // Perception logs the relocalisation itself (once an episode); this says what the head lost.
+    spdlog::info(
+        "PTZ head: odometry relocalised: {} queued waypoints and the observed map of "
+        "the old track dropped",
+        queued);
+  }
   mission::ProposalRecord p;
   while (queues_.proposals.pop(p)) {
     head_step_->plan(p, records_);

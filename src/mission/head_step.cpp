@@ -223,7 +223,17 @@ void HeadStep::visit(const planner::Waypoint& w, const perception::TimedPose& ro
 }
 
 void HeadStep::on_capture(const CaptureReport& c, const DepthPanorama& depth) {
+  if (c.t < track_start_s_) return;
   mark(c.achieved, c.robot, c.t, depth);
+  publish();
+}
+
+void HeadStep::restart_track(double t_s) {
+  const std::uint64_t dropped = planner_.queue().size();
+  planner_.restart_track();
+  track_start_s_ = t_s;
+  bump(counters_.track_restarts);
+  counters_.dropped_at_restart.fetch_add(dropped, std::memory_order_relaxed);
   publish();
 }
 

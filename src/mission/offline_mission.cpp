@@ -55,7 +55,12 @@ void OfflineMission::capture_static(double t_s) {
 void OfflineMission::on_scan(const Scan& scan) {
   while (next_pose_ < odometry_.size() &&
          odometry_[next_pose_].time_s <= scan.end_time_s + lookahead_s_) {
-    perception_.add_pose(odometry_[next_pose_++]);
+    const std::uint64_t relocalisations = perception_.counters().relocalisations;
+    perception_.add_pose(odometry_[next_pose_]);
+    if (perception_.counters().relocalisations != relocalisations) {
+      head_.restart_track(odometry_[next_pose_].time_s);
+    }
+    ++next_pose_;
   }
   records_.scan(scan_record(scan));
   catch_up(scan.end_time_s);

@@ -192,6 +192,34 @@ TEST_F(HeadStepTest, WithACameraAViewCountsAsObservedOnlyOnceTheDetectorHasLooke
   EXPECT_EQ(records_.proposals.back().skip_reason.view(), "already observed");
 }
 
+TEST_F(HeadStepTest, ARelocalisationDropsTheOldTracksWaypointsMapAndLateCaptures) {
+  OneFrameCamera camera;
+  auto step = make(&camera);
+  step->plan(object_ahead(1, 10.0), records_);
+  ProposalRecord left = object_ahead(2, 10.0);
+  left.center_world = left.center_lidar = {0.0, 6.0, 0.0};  // another view, still queued below
+  step->plan(left, records_);
+  ASSERT_TRUE(step->advance(10.0, records_, views_));
+  ASSERT_EQ(views_.views.size(), 1U);
+  CaptureReport c;
+  c.waypoint = views_.views[0].waypoint;
+  c.t = views_.views[0].t;
+  c.achieved = views_.views[0].achieved;
+  c.robot = views_.views[0].robot;
+  ASSERT_EQ(step->counters().pending.load(), 1U);
+
+  step->restart_track(11.5);
+  EXPECT_EQ(step->counters().pending.load(), 0U) << "the left view was planned on the old track";
+  EXPECT_EQ(step->counters().dropped_at_restart.load(), 1U);
+  EXPECT_EQ(step->counters().track_restarts.load(), 1U);
+  EXPECT_FALSE(step->advance(12.0, records_, views_)) << "nothing left to visit";
+  step->on_capture(c, depth_.newest());  // the detector finishes the old track's view
+  EXPECT_EQ(step->counters().voxels.load(), 0U) << "a view from before the restart is not marked";
+  step->plan(object_ahead(3, 12.0), records_);
+  EXPECT_EQ(records_.proposals.back().decision, PlanDecision::kQueued)
+      << "the new track's map is empty: the object gets a look";
+}
+
 TEST_F(HeadStepTest, AReplaysHeadWhoseMoveEndedInTheSensorsFutureWaitsForTheSensor) {
   auto step = make();
   step->plan(object_ahead(1, 10.0), records_);

@@ -86,6 +86,8 @@ struct PlannerCounters {
   std::uint64_t out_of_reach_at_pop = 0;  // the robot turned away before its turn
   std::uint64_t out_of_reach = 0;
   std::uint64_t captures_marked = 0;
+  std::uint64_t track_restarts = 0;
+  std::uint64_t dropped_at_restart = 0;  // waypoints queued on the abandoned track
 };
 
 // Pose of the camera (x optical axis, y left, z up) in the LiDAR frame at a head pose.
@@ -116,6 +118,10 @@ class WaypointPlanner {
   template <class DepthFn>
   void mark_observed(const Eigen::Isometry3d& T_world_lidar, const ptz::PtzPose& achieved,
                      DepthFn&& depth_m, double t_s);
+
+  // Odometry relocalised: the queued waypoints and the observed map are in the abandoned
+  // track's world frame, so both are forgotten (the objects will be proposed again).
+  void restart_track();
 
   const ObservedVoxelMap& map() const { return map_; }
   ObservedVoxelMap& map() { return map_; }

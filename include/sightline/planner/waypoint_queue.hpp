@@ -57,6 +57,7 @@ class WaypointQueue {
   std::size_t drop_stale(double now_s);
 
   std::size_t size() const { return items_.size(); }
+  void clear() { items_.clear(); }  // keeps the reserved capacity
   const WaypointQueueCounters& counters() const { return counters_; }
 
  private:

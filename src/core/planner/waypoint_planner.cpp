@@ -114,6 +114,13 @@ PlanResult WaypointPlanner::plan(const ProposalView& p) {
   return r;
 }
 
+void WaypointPlanner::restart_track() {
+  ++counters_.track_restarts;
+  counters_.dropped_at_restart += queue_.size();
+  queue_.clear();
+  map_.clear();
+}
+
 bool WaypointPlanner::next(double now_s, Waypoint& out) {
   while (queue_.pop(now_s, out)) {
     const BoxCoverage c = map_.visible_coverage(out.eye_world, out.center_world, out.extent_m,

@@ -82,6 +82,7 @@ class HealthReport {
   std::uint64_t last_proposal_drop_ = 0, last_scan_drop_ = 0;
   std::array<std::uint64_t, 4> last_record_drops_{};
   std::uint64_t last_ptz_moves_ = 0, last_ptz_errors_ = 0, last_ptz_reconnects_ = 0;
+  std::uint64_t last_ptz_dropped_at_restart_ = 0;
   std::uint64_t last_det_frames_ = 0, last_det_detections_ = 0, last_det_drops_ = 0;
   std::uint64_t last_cam_frames_ = 0, last_cam_losses_ = 0, last_cam_reopens_ = 0;
   std::uint64_t scans_for_rate_ = 0, frames_for_rate_ = 0;

@@ -37,7 +37,8 @@ class QueuedPoseSource final : public mission::PoseSource {
   QueuedPoseSource(const perception::PoseBufferOptions& options,
                    const perception::PoseGateOptions& gate)
       : poses_(options), gate_(gate) {}
-  void drain(DropOldestQueue<PoseSample>& queue);
+  // Returns true if the poses relocalised (the head stage then restarts its track).
+  bool drain(DropOldestQueue<PoseSample>& queue);
   std::optional<perception::TimedPose> pose_at(double t_s) const override;
 
  private:

@@ -13,6 +13,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string_view>
 
@@ -122,6 +123,8 @@ struct HeadCounters {
   std::atomic<std::uint64_t> captures_marked{0};
   std::atomic<std::uint64_t> pending{0};  // waypoints queued in the planner
   std::atomic<std::uint64_t> voxels{0};   // observed-voxel map size
+  std::atomic<std::uint64_t> track_restarts{0};
+  std::atomic<std::uint64_t> dropped_at_restart{0};  // waypoints of the abandoned track
 };
 
 class HeadStep {
@@ -137,8 +140,12 @@ class HeadStep {
   // the next move (writing it to `records` and handing the settled view to `settled`). Returns
   // true if a move was made. A replay's head that is already past `sensor_now_s` waits.
   bool advance(double sensor_now_s, RecordSink& records, SettledListener& settled);
-  // The detector looked at the frame of a settled view.
+  // The detector looked at the frame of a settled view. A view that settled before the last
+  // restart_track() is on the abandoned track: not marked.
   void on_capture(const CaptureReport& capture, const DepthPanorama& depth);
+  // Odometry relocalised at mission time t_s: queued waypoints and the observed map are
+  // forgotten (planner::WaypointPlanner::restart_track).
+  void restart_track(double t_s);
   // Where marking takes its depth (the newest LiDAR frame's) when there is no camera.
   void set_depth(DepthExchange* depth) { depth_ = depth; }
   void set_events(HeadEvents* events) { events_ = events; }
@@ -172,6 +179,7 @@ class HeadStep {
   bool connected_ = false;
   bool ever_connected_ = false;
   double backoff_s_;
+  double track_start_s_ = -std::numeric_limits<double>::infinity();
   time::Duration next_connect_{};
   time::Duration last_contact_{};
 };
