@@ -2,9 +2,9 @@
 // shipped configuration's `detector:` section as the daemon builds it, on views of missions it
 // was not trained on: the held-out missions' views (seeds 201-215, `sightline dataset --seed 2`,
 // docs/detector.md), re-rendered here. A detection counts when its box overlaps a label of its
-// class by IoU >= 0.5. The model must find most artifacts: recall at least 0.5 (the held-out
-// report states 0.57 over all 450 views; 0.61 on these 30) with precision at least 0.35 (0.45
-// on both): floors a little under what it does, far above what an untrained or mis-wired model
+// class by IoU >= 0.5. The model must find most artifacts: recall at least 0.7 (the held-out
+// report states 0.74 over all 450 views; 0.81 on these 30) with precision at least 0.6 (0.64
+// and 0.76): floors a little under what it does, far above what an untrained or mis-wired model
 // does (about 0). Frames that hold nothing must give nothing.
 #include <gtest/gtest.h>
 
@@ -163,8 +163,8 @@ TEST_F(ShippedModel, FindsArtifactsInHeldOutMissions) {
   }
   // Enough artifacts in view that the figures mean something.
   EXPECT_GE(all.true_positives + all.missed, kViewsPerMission);
-  EXPECT_GE(all.precision(), 0.35) << all.true_positives << " tp, " << all.false_positives << " fp";
-  EXPECT_GE(all.recall(), 0.5) << all.true_positives << " tp, " << all.missed << " missed";
+  EXPECT_GE(all.precision(), 0.6) << all.true_positives << " tp, " << all.false_positives << " fp";
+  EXPECT_GE(all.recall(), 0.7) << all.true_positives << " tp, " << all.missed << " missed";
 }
 
 TEST_F(ShippedModel, FramesThatHoldNothingGiveNothing) {
