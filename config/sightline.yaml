@@ -126,7 +126,8 @@ static_cameras:                # the paper's robot: four cameras across the forw
 # --- waypoint planner: what the PTZ camera looks at next (sightlined's PTZ thread and
 # `sightline replay`; include/sightline/planner/waypoint_planner.hpp) ---
 planner:
-  image_fraction: 0.5          # share of the image width an object should span (sets the zoom)
+  image_fraction: 0.25         # share of the image width an object should span (sets the zoom;
+                               # a quarter keeps the object in view while the robot moves)
   min_unobserved_voxels: 4     # fewer unseen voxels in the object's box: already observed, skip
   max_range_m: 60.0            # farther proposals are not worth a look [m]
   frustum_rays_h: 64           # rays cast across the camera view when marking it observed

@@ -14,6 +14,7 @@ TEST(PlannerAllocation, PlanNextAndMarkDoNotAllocate) {
   config.map.capacity = 256;           // small, so eviction passes run inside the measured part too
   config.observed_fov_fraction = 1.0;  // ... marking the whole frame
   config.queue.capacity = 8;
+  config.image_fraction = 0.5;  // zoomed in far enough that marks reach the 12 m wall
   WaypointPlanner planner(test::fast_visca_head(), config);
   const auto wall = [](const Eigen::Vector3d&) { return 12.0; };
   const std::size_t before = test::allocation_count();

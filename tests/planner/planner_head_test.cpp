@@ -73,6 +73,7 @@ TEST(PlannerWithSimulatedHead, EveryObjectSeenOnceAtAConfirmedPose) {
   config.map.capacity = 1 << 17;
   config.frustum_rays_h = 48;
   config.frustum_rays_v = 32;
+  config.image_fraction = 0.5;  // narrow views: no view covers a neighbour, each gets its own
   planner::WaypointPlanner planner(model, config);
   std::vector<int> visits(objects.size(), 0);
   for (int frame = 0; frame < 12; ++frame) {

@@ -20,7 +20,7 @@ namespace sightline::planner {
 struct PlannerConfig {
   ObservedVoxelMapConfig map;
   WaypointQueueConfig queue;
-  double image_fraction = 0.5;    // share of the image width an object should span
+  double image_fraction = 0.25;   // share of the image width an object should span
   int min_unobserved_voxels = 4;  // fewer unseen voxels than this: already observed, skip
   double max_range_m = 60.0;      // farther proposals are not worth a look
   int frustum_rays_h = 64;        // rays cast across the view when marking

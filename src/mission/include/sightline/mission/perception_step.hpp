@@ -31,7 +31,7 @@ namespace sightline::mission {
 // it is proposed when the robot has moved and it comes in reach.
 struct ReachLimits {
   ptz::HeadModel head;
-  double image_fraction = 0.5;
+  double image_fraction = 0.25;
   double max_range_m = 60.0;
 };
 
