@@ -83,7 +83,7 @@ void DetectionStep::report(const detection::Detection& d, const Located& where, 
   Report* match = nullptr;
   double best = options_.merge_radius_m;
   for (Report& r : reports_) {
-    if (r.class_id != d.class_id || r.ptz != ptz) continue;
+    if (r.ptz != ptz || (r.class_id != d.class_id && !options_.merge_across_classes)) continue;
     const double dist = (r.world - where.world).norm();
     if (dist <= best) {
       best = dist;
@@ -104,14 +104,17 @@ void DetectionStep::report(const detection::Detection& d, const Located& where, 
   match->world = (match->world * match->weight + where.world * confidence) /
                  std::max(match->weight + confidence, 1e-9);
   match->weight += confidence;
-  match->best_confidence = std::max(match->best_confidence, confidence);
+  if (confidence > match->best_confidence) {
+    match->best_confidence = confidence;
+    match->class_id = d.class_id;  // the most confident detection names the object
+  }
   ++match->updates;
   bump(counters_.report_updates);
 
   const auto names = detector_->class_names();
   record.report_id = match->id;
-  record.cls.set(d.class_id >= 0 && static_cast<std::size_t>(d.class_id) < names.size()
-                     ? std::string_view(names[static_cast<std::size_t>(d.class_id)])
+  record.cls.set(match->class_id >= 0 && static_cast<std::size_t>(match->class_id) < names.size()
+                     ? std::string_view(names[static_cast<std::size_t>(match->class_id)])
                      : std::string_view("unknown"));
   record.confidence = match->best_confidence;
   record.box = {d.box.x0, d.box.y0, d.box.x1, d.box.y1};

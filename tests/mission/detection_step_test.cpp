@@ -165,12 +165,32 @@ TEST_F(DetectionStepTest, DetectionsOfTheSameClassWithinAMetreRefineOneReport) {
   EXPECT_EQ(step_.counters().reports.load(), 2U);
 }
 
-TEST_F(DetectionStepTest, DifferentClassesAtOnePlaceAreDifferentReports) {
+TEST_F(DetectionStepTest, OnePlaceIsOneReportNamedByItsMostConfidentDetection) {
   const drivers::CapturedFrame frame = frame_of(640, 480);
   detector_.next = {box_at(2, 320, 240, 20, 0.6F), box_at(4, 320, 240, 20, 0.5F)};
   step_.process_view(view(), &frame, depth_, sink_, captures_);
   ASSERT_EQ(sink_.detections.size(), 2U);
+  EXPECT_EQ(sink_.detections[0].report_id, sink_.detections[1].report_id);
+  EXPECT_EQ(sink_.detections[1].cls.view(), "drill") << "the helmet (0.5) does not rename it";
+  detector_.next = {box_at(4, 320, 240, 20, 0.8F)};  // seen again, a helmet more surely
+  step_.process_view(view(), &frame, depth_, sink_, captures_);
+  ASSERT_EQ(sink_.detections.size(), 3U);
+  EXPECT_EQ(sink_.detections[2].report_id, sink_.detections[0].report_id);
+  EXPECT_EQ(sink_.detections[2].cls.view(), "helmet");
+  EXPECT_NEAR(sink_.detections[2].confidence, 0.8, 1e-6);
+  EXPECT_EQ(step_.counters().reports.load(), 1U);
+}
+
+TEST_F(DetectionStepTest, WithoutMergingAcrossClassesEachClassIsAReportOfItsOwn) {
+  DetectionStepOptions options;
+  options.merge_across_classes = false;
+  DetectionStep step(options, &detector_, head_at_lidar_origin(), nullptr, clock_);
+  const drivers::CapturedFrame frame = frame_of(640, 480);
+  detector_.next = {box_at(2, 320, 240, 20, 0.6F), box_at(4, 320, 240, 20, 0.5F)};
+  step.process_view(view(), &frame, depth_, sink_, captures_);
+  ASSERT_EQ(sink_.detections.size(), 2U);
   EXPECT_NE(sink_.detections[0].report_id, sink_.detections[1].report_id);
+  EXPECT_EQ(sink_.detections[1].cls.view(), "helmet");
 }
 
 TEST_F(DetectionStepTest, AViewWithoutAFrameIsCountedAndNotMarked) {

@@ -2,10 +2,13 @@
 // The mission's detector stage: for each settled view the frame the PTZ camera took there goes
 // through the detector; each detection gets a world position (the camera pose at capture gives
 // the bearing of the box centre, the LiDAR gives the range along it) and joins the artifact
-// report of the same class within `merge_radius_m`, or starts a new one; every report update
-// is a detections.jsonl record. Frames of the static cameras go through the same detector and
-// reports of their own. After a PTZ frame the head stage is told what the detector has seen, so
-// that it can mark it observed. One thread (sightlined's detector thread, or the replay's).
+// report within `merge_radius_m`, or starts a new one; every report update is a
+// detections.jsonl record. One place holds one object: a detection of another class there joins
+// the report too, and the report's class is that of its most confident detection (the detector
+// often names one object two ways, a survivor and a backpack). Frames of the static cameras go
+// through the same detector and reports of their own. After a PTZ frame the head stage is told what
+// the detector has seen, so that it can mark it observed. One thread (sightlined's detector thread,
+// or the replay's).
 
 #include <array>
 #include <cstdint>
@@ -46,10 +49,11 @@ class CaptureListener {
 };
 
 struct DetectionStepOptions {
-  double merge_radius_m = 1.0;     // same class this close: the same artifact
-  std::size_t max_reports = 1024;  // reports kept (preallocated)
-  double min_confidence = 0.0;     // detections below are ignored (the detector has its own)
-  double max_range_m = 60.0;       // a bearing without LiDAR depth within this: no report
+  double merge_radius_m = 1.0;       // this close: the same artifact
+  bool merge_across_classes = true;  // false: only detections of the same class merge
+  std::size_t max_reports = 1024;    // reports kept (preallocated)
+  double min_confidence = 0.0;       // detections below are ignored (the detector has its own)
+  double max_range_m = 60.0;         // a bearing without LiDAR depth within this: no report
 };
 
 struct DetectionCounters {
