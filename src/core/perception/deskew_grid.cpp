@@ -26,8 +26,9 @@ void DeskewGrid::sample(const PoseBuffer& poses, double start_s, double end_s) {
 }
 
 bool DeskewGrid::segment_at(double time_s, DeskewSegment& out) const {
+  if (interval_count_ == 0) return false;
   const double f = (time_s - start_s_) / spacing_s_;
-  if (interval_count_ == 0 || !(f >= 0.0 && f <= interval_count_)) return false;
+  if (!(f >= 0.0 && f <= interval_count_)) return false;
   const std::uint32_t j = std::min(static_cast<std::uint32_t>(f), interval_count_ - 1);
   if (has_pose_[j] == 0 || has_pose_[j + 1] == 0) return false;
   const TimedPose& a = poses_[j];
