@@ -35,7 +35,9 @@ struct DatasetViewOptions {
   double clutter_share = 0.6;   // of the negatives: clutter or a rock; the rest bare surface
   double min_range_m = 1.5;     // PTZ origin to the aimed object
   double max_range_m = 25.0;
-  double image_fraction = 0.5;          // the planner's share of the image width ...
+  // The share of the image width an aimed object spans: the shipped model's views use 0.5, closer
+  // framing than the planner's 0.25 (docs/history.md has the retrain at 0.25) ...
+  double image_fraction = 0.5;
   double image_fraction_spread = 0.35;  // ... times uniform(1 - s, 1 + s)
   double extent_spread = 0.3;           // the proposal's extent: the object's times (1 +- s)
   double centre_error = 0.15;           // 1 sigma of the aimed centre, in object extents
