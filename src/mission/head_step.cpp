@@ -229,11 +229,8 @@ void HeadStep::on_capture(const CaptureReport& c, const DepthPanorama& depth) {
 }
 
 void HeadStep::restart_track(double t_s) {
-  const std::uint64_t dropped = planner_.queue().size();
   planner_.restart_track();
   track_start_s_ = t_s;
-  bump(counters_.track_restarts);
-  counters_.dropped_at_restart.fetch_add(dropped, std::memory_order_relaxed);
   publish();
 }
 
@@ -251,6 +248,9 @@ void HeadStep::mark(const ptz::PtzPose& achieved, const perception::TimedPose& r
 void HeadStep::publish() {
   counters_.pending.store(planner_.queue().size(), std::memory_order_relaxed);
   counters_.voxels.store(planner_.map().size(), std::memory_order_relaxed);
+  counters_.track_restarts.store(planner_.counters().track_restarts, std::memory_order_relaxed);
+  counters_.dropped_at_restart.store(planner_.counters().dropped_at_restart,
+                                     std::memory_order_relaxed);
 }
 
 void HeadStep::shut_down() {

@@ -55,12 +55,8 @@ void OfflineMission::capture_static(double t_s) {
 void OfflineMission::on_scan(const Scan& scan) {
   while (next_pose_ < odometry_.size() &&
          odometry_[next_pose_].time_s <= scan.end_time_s + lookahead_s_) {
-    const std::uint64_t relocalisations = perception_.counters().relocalisations;
-    perception_.add_pose(odometry_[next_pose_]);
-    if (perception_.counters().relocalisations != relocalisations) {
-      head_.restart_track(odometry_[next_pose_].time_s);
-    }
-    ++next_pose_;
+    const perception::TimedPose& pose = odometry_[next_pose_++];
+    if (perception_.add_pose(pose)) head_.restart_track(pose.time_s);
   }
   records_.scan(scan_record(scan));
   catch_up(scan.end_time_s);

@@ -76,11 +76,11 @@ void PerceptionStep::relocalise() {
   pipeline_->reset_track();
 }
 
-void PerceptionStep::add_pose(const perception::TimedPose& pose) {
+bool PerceptionStep::add_pose(const perception::TimedPose& pose) {
   // A malformed rotation never becomes the gate's reference.
   if (std::abs(pose.rotation.norm() - 1.0) > options_.perception.poses.unit_tolerance) {
     ++counters_.poses_rejected;
-    return;
+    return false;
   }
   switch (gate_.check(pose)) {
     case perception::PoseVerdict::kAccepted:
@@ -88,7 +88,7 @@ void PerceptionStep::add_pose(const perception::TimedPose& pose) {
       break;
     case perception::PoseVerdict::kRelocalised:
       relocalise();
-      break;
+      return true;
     case perception::PoseVerdict::kJump:
       ++counters_.pose_jumps;
       break;
@@ -99,6 +99,7 @@ void PerceptionStep::add_pose(const perception::TimedPose& pose) {
       ++counters_.poses_duplicate;
       break;
   }
+  return false;
 }
 
 ScanReadiness PerceptionStep::readiness(const Scan& scan, double newest_sensor_time_s) const {

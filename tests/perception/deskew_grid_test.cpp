@@ -32,6 +32,14 @@ PoseBuffer turning_robot(double from_s, double to_s, double skip_from_s = 1e9,
   return poses;
 }
 
+// One point through the grid, as AccumulationWindow places it.
+bool place(const DeskewGrid& grid, double t, float x, float y, float z, CloudPoint& out) {
+  DeskewSegment segment;
+  if (!grid.segment_at(t, segment)) return false;
+  segment.to_world(t, x, y, z, out);
+  return true;
+}
+
 Eigen::Vector3d exact_world(const PoseBuffer& poses, double t, const Eigen::Vector3f& local) {
   TimedPose pose;
   EXPECT_EQ(poses.query(t, pose), PoseQueryStatus::kOk);
@@ -51,7 +59,7 @@ TEST(DeskewGrid, MatchesTheSlerpOfThePoseBufferToATenthOfAMillimetre) {
     const double t = i == 0 ? 10.1 : (i == 1 ? 10.2 : time(random));
     const Eigen::Vector3f local(coordinate(random), coordinate(random), coordinate(random) / 7);
     CloudPoint q;
-    ASSERT_TRUE(grid.to_world(t, local.x(), local.y(), local.z(), q)) << "t = " << t;
+    ASSERT_TRUE(place(grid, t, local.x(), local.y(), local.z(), q)) << "t = " << t;
     const Eigen::Vector3d want = exact_world(poses, t, local);
     worst = std::max(worst, (Eigen::Vector3d(q.x, q.y, q.z) - want).norm());
   }
@@ -65,12 +73,12 @@ TEST(DeskewGrid, LeavesTimesOutsideTheSampledSpanToThePoseBuffer) {
   const PoseBuffer poses = turning_robot(10.0, 10.5);
   DeskewGrid grid;
   CloudPoint q;
-  EXPECT_FALSE(grid.to_world(10.1, 1, 2, 3, q));  // nothing sampled yet
+  EXPECT_FALSE(place(grid, 10.1, 1, 2, 3, q));  // nothing sampled yet
   grid.sample(poses, 10.1, 10.2);
-  EXPECT_FALSE(grid.to_world(10.0999, 1, 2, 3, q));
-  EXPECT_FALSE(grid.to_world(10.2001, 1, 2, 3, q));
-  EXPECT_FALSE(grid.to_world(std::nan(""), 1, 2, 3, q));
-  EXPECT_TRUE(grid.to_world(10.15, 1, 2, 3, q));
+  EXPECT_FALSE(place(grid, 10.0999, 1, 2, 3, q));
+  EXPECT_FALSE(place(grid, 10.2001, 1, 2, 3, q));
+  EXPECT_FALSE(place(grid, std::nan(""), 1, 2, 3, q));
+  EXPECT_TRUE(place(grid, 10.15, 1, 2, 3, q));
 }
 
 TEST(DeskewGrid, MarksTheIntervalsWithoutPosesAtTheSpansEndsAndInAGap) {
@@ -85,7 +93,7 @@ TEST(DeskewGrid, MarksTheIntervalsWithoutPosesAtTheSpansEndsAndInAGap) {
     const double t = 10.0 + i * 1e-4;
     TimedPose pose;
     const bool buffer_has_pose = poses.query(t, pose) == PoseQueryStatus::kOk;
-    const bool grid_placed = grid.to_world(t, 1, 2, 3, q);
+    const bool grid_placed = place(grid, t, 1, 2, 3, q);
     // The grid never places a point the buffer would refuse; next to a refused time it may
     // leave one to the buffer.
     if (grid_placed) {
@@ -107,13 +115,13 @@ TEST(DeskewGrid, ALongScanWidensTheSpacingWithinItsCapacity) {
   grid.sample(poses, 10.0, 11.5);
   EXPECT_EQ(grid.samples(), 64U);
   CloudPoint q;
-  ASSERT_TRUE(grid.to_world(11.5, 1, 0, 0, q));
+  ASSERT_TRUE(place(grid, 11.5, 1, 0, 0, q));
   const Eigen::Vector3d want = exact_world(poses, 11.5, Eigen::Vector3f(1, 0, 0));
   EXPECT_NEAR(q.x, want.x(), 1e-4);
   EXPECT_NEAR(q.y, want.y(), 1e-4);
   grid.sample(poses, 10.3, 10.3);  // one instant: nothing to blend
   EXPECT_EQ(grid.samples(), 0U);
-  EXPECT_FALSE(grid.to_world(10.3, 1, 0, 0, q));
+  EXPECT_FALSE(place(grid, 10.3, 1, 0, 0, q));
 }
 
 }  // namespace

@@ -63,14 +63,6 @@ class DeskewGrid {
   // lacks a pose: ask the pose buffer instead.
   bool segment_at(double time_s, DeskewSegment& out) const;
 
-  // segment_at and DeskewSegment::to_world in one (for a single point).
-  bool to_world(double time_s, float x, float y, float z, CloudPoint& out) const {
-    DeskewSegment segment;
-    if (!segment_at(time_s, segment)) return false;
-    segment.to_world(time_s, x, y, z, out);
-    return true;
-  }
-
   std::uint32_t samples() const { return interval_count_ == 0 ? 0 : interval_count_ + 1; }
   std::uint32_t capacity() const { return static_cast<std::uint32_t>(poses_.size()); }
   // What a grid of `capacity` samples preallocates.

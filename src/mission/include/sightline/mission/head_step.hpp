@@ -121,10 +121,10 @@ struct HeadCounters {
   std::atomic<std::uint64_t> frames_captured{0};
   std::atomic<std::uint64_t> frames_missed{0};  // settled, but no frame came in time
   std::atomic<std::uint64_t> captures_marked{0};
-  std::atomic<std::uint64_t> pending{0};  // waypoints queued in the planner
-  std::atomic<std::uint64_t> voxels{0};   // observed-voxel map size
-  std::atomic<std::uint64_t> track_restarts{0};
-  std::atomic<std::uint64_t> dropped_at_restart{0};  // waypoints of the abandoned track
+  std::atomic<std::uint64_t> pending{0};             // waypoints queued in the planner
+  std::atomic<std::uint64_t> voxels{0};              // observed-voxel map size
+  std::atomic<std::uint64_t> track_restarts{0};      // the planner's, published
+  std::atomic<std::uint64_t> dropped_at_restart{0};  // ... waypoints of the abandoned track
 };
 
 class HeadStep {

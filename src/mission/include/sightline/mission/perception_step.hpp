@@ -95,7 +95,8 @@ class PerceptionStep final : private perception::ProposalGate {
   PerceptionStep(const PerceptionStepOptions& options, time::Clock& clock);
 
   // Poses in time order; the others, and implausible ones, are counted and skipped.
-  void add_pose(const perception::TimedPose& pose);
+  // Returns true when the pose relocalised perception (a lasting jump).
+  bool add_pose(const perception::TimedPose& pose);
   ScanReadiness readiness(const Scan& scan, double newest_sensor_time_s) const;
   // Accumulates a ready scan; when a frame is due, runs it, writes its clusters and frame
   // record to `records` and hands each new proposal to `proposals`.
