@@ -6,7 +6,10 @@ one markdown row per scene and seed group 1-3, 4-6, ...: proposals, precision (t
 artifact recall (found / all), the median range ratio over the group's artifacts (and each
 mission's median), rocks proposed / visible frames, false positives per 100 frames in depth and
 full mode (summed clusters / summed frames; "-" when that mode was not replayed) and true
-proposals per matched object; then one row per scene over all its missions.
+proposals per matched object; then one row per scene over all its missions. A second table
+pools the PTZ artifact reports as DARPA scored them (metrics.json "detections"), per scene and
+over every mission: artifacts found / all, correct / all reports, correct reports per found
+artifact.
 
 Usage: python3 scripts/eval_pool.py DIR
 """
@@ -45,6 +48,25 @@ def main():
         print(row(scene, f"{first}-{first + 2}", missions))
     for scene, missions in sorted(every.items(), key=lambda e: order.get(e[0], 9)):
         print(row(scene, "all", missions))
+    scored = {scene: [m for m in missions if "detections" in m] for scene, missions in every.items()}
+    if any(scored.values()):
+        print()
+        print("| scene | missions | PTZ DARPA recall | report precision | reports per found artifact |")
+        print("| --- | --- | --- | --- | --- |")
+        for scene, missions in sorted(scored.items(), key=lambda e: order.get(e[0], 9)):
+            print(detection_row(scene, missions))
+        print(detection_row("all", [m for missions in scored.values() for m in missions]))
+
+
+def detection_row(scene, missions):
+    darpa = [m["detections"]["ptz"]["darpa"] for m in missions]
+    artifacts = sum(d["artifacts"] for d in darpa)
+    found = sum(d["found"] for d in darpa)
+    reports = sum(d["reports"] for d in darpa)
+    correct = sum(d["correct_reports"] for d in darpa)
+    share = lambda a, b: f"{a}/{b} = {100.0 * a / b:.1f} %" if b else "-"
+    return (f"| {scene} | {len(missions)} | {share(found, artifacts)} | {share(correct, reports)} "
+            f"| {correct / found if found else 0.0:.2f} |")
 
 
 def row(scene, seeds, missions):
