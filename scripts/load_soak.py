@@ -97,11 +97,11 @@ def write_config(root, out, ports, lock_memory):
         (r"priority: \d+", "priority: 0"),
         (r"(?m)^(  lock_memory:) true", r"\1 " + ("true" if lock_memory else "false")),
         (r"(?m)^(  profile:) heads/", rf"\1 {root}/config/heads/"),
-        (r"(?m)^(  model:) detector/", rf"\1 {root}/config/detector/"),
+        (r"(?m)^(  model_path:) detector/", rf"\1 {root}/config/detector/"),
     ]
     for pattern, repl in subs:
         text, n = re.subn(pattern, repl, text)
-        if n == 0 and "model" not in pattern:
+        if n == 0:
             sys.exit(f"load_soak: config/sightline.yaml has no line matching {pattern}")
     # The odometry block's enabled flag is the first "enabled:" after "odometry_udp:".
     text = re.sub(r"(odometry_udp:\n  enabled:) \w+", r"\1 true", text)

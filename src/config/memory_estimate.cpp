@@ -26,14 +26,15 @@ std::size_t pixels_of(const ProjectionOptions& p) {
   return static_cast<std::size_t>(p.rows) * static_cast<std::size_t>(p.cols);
 }
 
-// Range image, projector keys, normals, labels, the labeler's components and the analyzer's
-// list of labelled pixels: every per-pixel buffer but the ground's.
+// Range image, projector keys, normals, labels, the labeler's components and the frame's list
+// of labelled pixels: every per-pixel buffer but the ground's.
 std::size_t image_bytes(const PerceptionOptions& o) {
   const std::size_t pixels = pixels_of(o.projection);
   const std::size_t range_image =
       pixels * (2 * sizeof(float) + sizeof(Eigen::Vector3f) + sizeof(std::int32_t) + 1);
   const std::size_t projector = (pixels + kProjectorKeyPadding) * sizeof(std::uint64_t) +
-                                kProjectorStagedPoints * sizeof(CloudPoint);
+                                pixels * sizeof(std::int32_t) +  // occupied pixels
+                                kProjectorStagedPoints * (sizeof(CloudPoint) + 3 * sizeof(float));
   const std::size_t normals_labels = pixels * (sizeof(Eigen::Vector3f) + sizeof(std::int32_t));
   const std::size_t labeler_analyzer = 2 * pixels * sizeof(std::int32_t);
   return range_image + projector + normals_labels + labeler_analyzer;

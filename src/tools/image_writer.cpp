@@ -109,7 +109,10 @@ void write_frame_images(const std::string& folder, const perception::FramePipeli
     const auto v = static_cast<std::uint8_t>(std::clamp(image.intensity[p] * 2.0F, 0.0F, 255.0F));
     return image.valid(p) ? Rgb{v, v, v} : kEmpty;
   });
-  const auto& normals = pipeline.normals();
+  // The frame estimates normals only inside clusters; the picture shows the whole image's.
+  std::vector<Eigen::Vector3f> normals(image.pixels());
+  perception::NormalEstimator(pipeline.options().projection, pipeline.options().normals)
+      .estimate(image, normals);
   render(base + "normals.png", image, [&](int p) {
     const Eigen::Vector3f& n = normals[p];
     if (n.squaredNorm() == 0.0F) return kEmpty;

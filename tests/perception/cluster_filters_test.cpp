@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "sightline/perception/cluster_analyzer.hpp"
+#include "sightline/perception/index_list.hpp"
 #include "sightline/perception/range_image.hpp"
 
 namespace sightline::perception {
@@ -246,10 +247,13 @@ TEST(ClusterFilters, AnalyzerDerivesHeightIntensityAndThickness) {
   FilterOptions filters = table1();
   filters.points_min = 1;
   filters.volume_min_m3 = 0.0;
-  ClusterAnalyzer analyzer(projection, label, filters);
+  ClusterAnalyzer analyzer(label, filters);
   std::vector<Cluster> clusters(4);
   const std::vector<std::int32_t> seeds = {0, 4};
-  analyzer.analyze(image, labels, normals, seeds, 2, Eigen::Isometry3f::Identity(), clusters);
+  std::vector<std::int32_t> labelled(labels.size());
+  labelled.resize(list_indices_above(labels.data(), labels.size(), 0, 0, labelled.data()));
+  analyzer.analyze(image, labels, labelled, normals, seeds, 2, Eigen::Isometry3f::Identity(),
+                   clusters);
 
   EXPECT_EQ(clusters[0].moments.points, 16U);
   EXPECT_NEAR(clusters[0].extent_world.z(), 0.3F, 1e-5F);

@@ -43,18 +43,25 @@ TEST(Projection, KeepsTheNearestReturnAndMapsAzimuthClockwise) {
 }
 
 // No points at all (a cloud of capacity 0 has no storage): every pixel empty, with zeros.
+// The empty cloud after a full one: every pixel the last image held is cleared.
 TEST(Projection, AnEmptyCloudGivesAnEmptyImage) {
   const ProjectionOptions o = small_image();
   RangeImage image(o);
-  image.xyz.assign(image.pixels(), Eigen::Vector3f(1.0F, 2.0F, 3.0F));  // last frame's values
+  Projector projector(o);
+  test::Scene scene;
+  scene.planes.push_back({Eigen::Vector3d(0, 0, -1.0), Eigen::Vector3d(0, 0, 1), 30.0F, 1});
+  std::vector<int> truth;
+  projector.project(test::cast(scene, o, truth).view(), image);
+  ASSERT_GT(projector.project(test::cast(scene, o, truth).view(), image).occupied_pixels, 500U);
   const Cloud cloud(0);
-  const ProjectionCounters c = Projector(o).project(cloud.view(), image);
+  const ProjectionCounters c = projector.project(cloud.view(), image);
   EXPECT_EQ(c.projected, 0U);
   EXPECT_EQ(c.occupied_pixels, 0U);
   for (std::size_t p = 0; p < image.pixels(); ++p) {
     ASSERT_EQ(image.range[p], 0.0F);
     ASSERT_EQ(image.index[p], -1);
     ASSERT_EQ(image.xyz[p], Eigen::Vector3f::Zero());
+    ASSERT_EQ(image.intensity[p], 0.0F);
   }
 }
 

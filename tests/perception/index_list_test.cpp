@@ -61,5 +61,30 @@ TEST(IndexList, EveryLengthAndDensityMatchesTheObviousLoop) {
   }
 }
 
+// The same for each kernel this CPU runs: the one the functions pick is only the widest.
+TEST(IndexList, EveryKernelThisCpuRunsMatchesTheObviousLoop) {
+  std::mt19937 rng(9);
+  const std::vector<IndexListKernel> kernels = index_list_kernels();
+  ASSERT_FALSE(kernels.empty());
+  for (const IndexListKernel& kernel : kernels) {
+    for (std::size_t n = 0; n <= 70; ++n) {
+      for (const int percent : {0, 3, 50, 97, 100}) {
+        std::vector<std::int32_t> values(n);
+        for (auto& v : values) {
+          v = static_cast<int>(rng() % 100) < percent ? static_cast<std::int32_t>(rng() % 5 + 1)
+                                                      : -static_cast<std::int32_t>(rng() % 5);
+        }
+        std::vector<std::int32_t> out(n, -7);
+        out.resize(kernel.above(values.data(), n, 0, 17, out.data()));
+        EXPECT_EQ(out, reference(values, 0, 17)) << kernel.name << ", n " << n << ", " << percent;
+        out.assign(n, -7);
+        out.resize(kernel.equal(values.data(), n, 0, 17, out.data()));
+        EXPECT_EQ(out, reference(values, 0, 17, true))
+            << kernel.name << ", n " << n << ", " << percent << " %, == 0";
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sightline::perception

@@ -70,6 +70,49 @@ TEST(FramePipeline, EveryBoxWithinEightMetresGetsItsOwnClusterAndOneProposal) {
   }
 }
 
+// The frame estimates normals only for cluster pixels: there they are the whole-image
+// estimator's to the bit (its vectorised rows and its per-pixel code agree), elsewhere zero,
+// also where the previous frame had a cluster.
+TEST(FramePipeline, ClusterPixelsGetTheWholeImageNormalsAndTheRestZero) {
+  SyntheticTunnelOptions tunnel;
+  tunnel.noise_m = 0.01;
+  const PerceptionOptions options;
+  TunnelRun run = make_run(tunnel, options);
+  const NormalEstimator whole_image(options.projection, options.normals);
+  std::vector<Eigen::Vector3f> expected(run.pipeline->image().pixels());
+  std::vector<std::int32_t> previous_labels;
+  for (int frame = 0; frame < 2; ++frame) {
+    run.pipeline->process_frame();
+    whole_image.estimate(run.pipeline->image(), expected);
+    const std::vector<std::int32_t>& labels = run.pipeline->labels();
+    const std::vector<Eigen::Vector3f>& normals = run.pipeline->normals();
+    int cluster_pixels = 0;
+    int with_normal = 0;
+    for (std::size_t p = 0; p < labels.size(); ++p) {
+      if (labels[p] > 0) {
+        ++cluster_pixels;
+        with_normal += normals[p].squaredNorm() > 0.0F;
+        ASSERT_EQ(normals[p], expected[p]) << "pixel " << p;
+      } else {
+        ASSERT_EQ(normals[p], Eigen::Vector3f::Zero()) << "pixel " << p;
+      }
+    }
+    EXPECT_GT(cluster_pixels, 1000) << "frame " << frame;
+    EXPECT_GT(with_normal, cluster_pixels / 2) << "frame " << frame;
+    // The second frame, of a window refilled with other noise, labels other pixels.
+    if (frame == 0) {
+      previous_labels = labels;
+      tunnel.seed = 11;
+      tunnel.noise_m = 0.03;
+      TunnelRun next = make_run(tunnel, options);
+      run.pipeline->reset_track();
+      for (const Scan& scan : next.capture.scans) run.pipeline->add_scan(scan, *next.poses);
+      ASSERT_EQ(run.pipeline->window().scans(), 10U);
+    }
+  }
+  EXPECT_NE(previous_labels, run.pipeline->labels());
+}
+
 TEST(FramePipeline, LaterFramesOfTheSameWindowProposeNothingNew) {
   TunnelRun run = make_run(SyntheticTunnelOptions{}, PerceptionOptions{});
   const std::size_t first = run.pipeline->process_frame().proposals.size();

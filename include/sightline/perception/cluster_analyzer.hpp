@@ -9,6 +9,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sightline/perception/perception_options.hpp"
@@ -77,8 +78,7 @@ RejectedBy apply_filters(const FilterOptions& options, const Cluster& cluster);
 
 class ClusterAnalyzer {
  public:
-  ClusterAnalyzer(const ProjectionOptions& projection, const LabelOptions& label,
-                  const FilterOptions& options);
+  ClusterAnalyzer(const LabelOptions& label, const FilterOptions& options);
   // New filter bounds and mode; label.max_clusters must be the constructor's.
   void retune(const LabelOptions& label, const FilterOptions& options) {
     options_ = options;
@@ -86,22 +86,21 @@ class ClusterAnalyzer {
   }
 
   // Fills clusters[0 .. cluster_count) from the labels (ids 1..cluster_count) and applies the
-  // filters (only in SegmentationMode::kFull; else every cluster passes). The image has the
-  // constructor's projection size (or fewer pixels).
+  // filters (only in SegmentationMode::kFull; else every cluster passes). `labelled` lists the
+  // pixels with a label above 0 in image order (list_indices_above); only their normals are
+  // read.
   void analyze(const RangeImage& image, const std::vector<std::int32_t>& labels,
-               const std::vector<Eigen::Vector3f>& normals, const std::vector<std::int32_t>& seeds,
-               std::uint32_t cluster_count, const Eigen::Isometry3f& world_from_lidar,
-               std::vector<Cluster>& clusters);
+               std::span<const std::int32_t> labelled, const std::vector<Eigen::Vector3f>& normals,
+               const std::vector<std::int32_t>& seeds, std::uint32_t cluster_count,
+               const Eigen::Isometry3f& world_from_lidar, std::vector<Cluster>& clusters);
   std::size_t memory_bytes() const {
-    return labelled_.size() * sizeof(std::int32_t) +
-           axes_.size() * (sizeof(Eigen::Matrix3f) + 2 * sizeof(Eigen::Vector3f));
+    return axes_.size() * (sizeof(Eigen::Matrix3f) + 2 * sizeof(Eigen::Vector3f));
   }
 
  private:
   FilterOptions options_;
   SegmentationMode mode_;
-  std::vector<std::int32_t> labelled_;  // the labelled pixels of the image being analysed
-  std::vector<Eigen::Matrix3f> axes_;   // PCA axes per cluster (columns)
+  std::vector<Eigen::Matrix3f> axes_;  // PCA axes per cluster (columns)
   std::vector<Eigen::Vector3f> obb_min_;
   std::vector<Eigen::Vector3f> obb_max_;
 };

@@ -94,6 +94,8 @@ class FramePipeline {
   const PerceptionOptions& options() const { return options_; }
   const AccumulationWindow& window() const { return window_; }
   const RangeImage& image() const { return image_; }
+  // The normals of the last frame's cluster pixels (labels above 0); zero elsewhere. The whole
+  // image's normals: NormalEstimator::estimate.
   const std::vector<Eigen::Vector3f>& normals() const { return normals_; }
   const std::vector<std::int32_t>& labels() const { return labels_; }
   const Projector& projector() const { return projector_; }
@@ -102,6 +104,8 @@ class FramePipeline {
   std::size_t memory_bytes() const;
 
  private:
+  void estimate_cluster_normals();
+  std::span<const std::int32_t> labelled() const { return {labelled_.data(), labelled_count_}; }
   void run_filter();
   void run_propose();
 
@@ -116,6 +120,9 @@ class FramePipeline {
   GroundRemover ground_;
   std::vector<std::int32_t> labels_;
   ImageLabeler labeler_;
+  std::vector<std::int32_t>
+      labelled_;  // the cluster pixels in image order, labelled_count_ of them
+  std::size_t labelled_count_ = 0;
   ClusterAnalyzer analyzer_;
   std::vector<Cluster> clusters_;
   ClusterMerger merger_;
@@ -154,9 +161,9 @@ const FrameResult& FramePipeline::process_frame(Runner&& run) {
       [&] { result_.projection = projector_.project(window_, frame_pose_, image_); });
   run(Stage::kFill, [&] { result_.filled_pixels = filler_.fill(image_); });
   run(Stage::kSmooth, [&] { smoother_.smooth(image_); });
-  run(Stage::kNormals, [&] { normal_estimator_.estimate(image_, normals_); });
   run(Stage::kGround, [&] { result_.ground_pixels = ground_.remove(image_, up, labels_); });
   run(Stage::kLabel, [&] { result_.labels = labeler_.label(image_, labels_); });
+  run(Stage::kNormals, [&] { estimate_cluster_normals(); });
   run(Stage::kFilter, [&] { run_filter(); });
   run(Stage::kMerge, [&] {
     result_.groups = merger_.merge(clusters_, result_.labels.clusters, world_from_lidar_, groups_);

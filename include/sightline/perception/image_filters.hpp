@@ -4,6 +4,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sightline/perception/perception_options.hpp"
@@ -69,6 +70,11 @@ class NormalEstimator {
   NormalEstimator(const ProjectionOptions& projection, const NormalOptions& options);
   void retune(const NormalOptions& options) { options_ = options; }
   void estimate(const RangeImage& image, std::vector<Eigen::Vector3f>& normals) const;
+  // The normals of the listed pixels only, the same bits as estimate() gives them; the other
+  // entries are left as they are. The frame needs normals only inside clusters, a few percent of
+  // the image.
+  void estimate_at(const RangeImage& image, std::span<const std::int32_t> pixels,
+                   std::vector<Eigen::Vector3f>& normals) const;
 
  private:
   void estimate_pixel(const RangeImage& image, int row, int col,

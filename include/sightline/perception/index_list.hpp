@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <vector>
 
 namespace sightline::perception {
 
@@ -19,5 +20,16 @@ std::size_t list_indices_above(const std::int32_t* __restrict values, std::size_
 std::size_t list_indices_equal(const std::int32_t* __restrict values, std::size_t n,
                                std::int32_t value, std::int32_t first,
                                std::int32_t* __restrict out);
+
+// The implementations this CPU can run (portable first, then each instruction set's), so that
+// tests hold every one to the same result; the functions above use the widest.
+struct IndexListKernel {
+  using Lister = std::size_t (*)(const std::int32_t* __restrict, std::size_t, std::int32_t,
+                                 std::int32_t, std::int32_t* __restrict);
+  const char* name;
+  Lister above;
+  Lister equal;
+};
+std::vector<IndexListKernel> index_list_kernels();
 
 }  // namespace sightline::perception

@@ -23,6 +23,8 @@ class Projector {
  public:
   explicit Projector(const ProjectionOptions& options);
 
+  // The image is one this projector filled before (or a fresh one): empty pixels are cleared
+  // only where that image had a range.
   // A cloud already in the LiDAR frame; `index` is the point's position in `cloud`.
   ProjectionCounters project(std::span<const CloudPoint> cloud, RangeImage& image);
   // The window transformed into the LiDAR frame of `frame_pose` and projected in one pass (no
@@ -36,7 +38,8 @@ class Projector {
   double elevation_of_row_rad(int row) const;
   double azimuth_of_col_rad(int col) const;  // clockwise from x
   std::size_t memory_bytes() const {
-    return keys_.size() * sizeof(std::uint64_t) + staged_.size() * sizeof(CloudPoint);
+    return keys_.size() * sizeof(std::uint64_t) + occupied_.size() * sizeof(std::int32_t) +
+           staged_.size() * sizeof(CloudPoint) + staged_xyz_.size() * sizeof(float);
   }
 
  private:
@@ -45,8 +48,9 @@ class Projector {
   void scatter(const Chunk& chunk, int n, std::uint32_t first_index, ProjectionCounters& counters);
   template <bool kTransform>
   void gather(RangeImage& image, ProjectionCounters& counters, const CloudPoint* points,
-              std::size_t point_count, const WorldToLidar& transform);
-  // The gather's staging block: 16 KiB, which stays in the L1 cache between its two passes.
+              const WorldToLidar& transform);
+  // The gather's staging block: 16 KiB of points and 12 KiB of their x, y, z, which stay in the
+  // L1 cache between its passes.
   static constexpr std::size_t kStagedPixels = 1024;
 
   ProjectionOptions options_;
@@ -59,7 +63,9 @@ class Projector {
   // Per pixel: (range bits << 32 | point index), min wins; all ~0 (no point) between calls.
   // After the pixels, a little padding that only the scatter's prefetch addresses.
   std::vector<std::uint64_t> keys_;
-  std::vector<CloudPoint> staged_;  // the gather's block of winning points
+  std::vector<std::int32_t> occupied_;  // the gather's list of occupied pixels
+  std::vector<CloudPoint> staged_;      // the gather's block of winning points
+  std::vector<float> staged_xyz_;       // ... and their x, y, z arrays in the LiDAR frame
 };
 
 }  // namespace sightline::perception

@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "sightline/perception/index_list.hpp"
-
 namespace sightline::perception {
 
 const char* to_string(RejectedBy reason) {
@@ -101,16 +99,15 @@ RejectedBy apply_filters(const FilterOptions& o, const Cluster& c) {
   return RejectedBy::kNone;
 }
 
-ClusterAnalyzer::ClusterAnalyzer(const ProjectionOptions& projection, const LabelOptions& label,
-                                 const FilterOptions& options)
+ClusterAnalyzer::ClusterAnalyzer(const LabelOptions& label, const FilterOptions& options)
     : options_(options),
       mode_(label.mode),
-      labelled_(static_cast<std::size_t>(projection.rows) * projection.cols),
       axes_(label.max_clusters),
       obb_min_(label.max_clusters),
       obb_max_(label.max_clusters) {}
 
 void ClusterAnalyzer::analyze(const RangeImage& image, const std::vector<std::int32_t>& labels,
+                              std::span<const std::int32_t> labelled,
                               const std::vector<Eigen::Vector3f>& normals,
                               const std::vector<std::int32_t>& seeds, std::uint32_t count,
                               const Eigen::Isometry3f& world_from_lidar,
@@ -120,11 +117,10 @@ void ClusterAnalyzer::analyze(const RangeImage& image, const std::vector<std::in
     clusters[i] = Cluster{};
     clusters[i].moments.seed_col = seeds[i];
   }
-  // The labelled pixels in image order: labelled and unlabelled pixels alternate irregularly,
-  // and a branch on it mispredicted in both passes.
-  const std::int32_t* listed = labelled_.data();
-  const std::size_t count_labelled =
-      list_indices_above(labels.data(), image.pixels(), 0, 0, labelled_.data());
+  // Over the listed pixels, not the image: labelled and unlabelled pixels alternate
+  // irregularly, and a branch on it mispredicted in both passes.
+  const std::int32_t* listed = labelled.data();
+  const std::size_t count_labelled = labelled.size();
   // Pass 1: moments.
   for (std::size_t k = 0; k < count_labelled; ++k) {
     const int p = listed[k];

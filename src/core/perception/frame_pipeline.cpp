@@ -1,5 +1,7 @@
 #include "sightline/perception/frame_pipeline.hpp"
 
+#include "sightline/perception/index_list.hpp"
+
 namespace sightline::perception {
 
 const char* to_string(Stage stage) {
@@ -52,7 +54,8 @@ FramePipeline::FramePipeline(const PerceptionOptions& options)
       ground_(options.projection, options.ground),
       labels_(image_.pixels(), label::kEmpty),
       labeler_(options.projection, options.label),
-      analyzer_(options.projection, options.label, options.filter),
+      labelled_(image_.pixels()),
+      analyzer_(options.label, options.filter),
       clusters_(options.label.max_clusters),
       merger_(options.projection, options.label, options.merge),
       groups_(options.label.max_clusters),
@@ -84,9 +87,17 @@ bool FramePipeline::frame_due() const {
   return frame_pose_.time_s - last_frame_time_s_ >= period - 1e-6;
 }
 
+// Normals are needed only where the cluster statistics read them. The previous frame's are
+// cleared first, so that normals() holds this frame's and zeros.
+void FramePipeline::estimate_cluster_normals() {
+  for (std::size_t k = 0; k < labelled_count_; ++k) normals_[labelled_[k]].setZero();
+  labelled_count_ = list_indices_above(labels_.data(), image_.pixels(), 0, 0, labelled_.data());
+  normal_estimator_.estimate_at(image_, labelled(), normals_);
+}
+
 void FramePipeline::run_filter() {
-  analyzer_.analyze(image_, labels_, normals_, labeler_.seed_cols(), result_.labels.clusters,
-                    world_from_lidar_, clusters_);
+  analyzer_.analyze(image_, labels_, labelled(), normals_, labeler_.seed_cols(),
+                    result_.labels.clusters, world_from_lidar_, clusters_);
 }
 
 void FramePipeline::run_propose() {
@@ -110,7 +121,7 @@ std::size_t FramePipeline::memory_bytes() const {
   return window_.memory_bytes() + image_.memory_bytes() + projector_.memory_bytes() +
          pixels * (sizeof(Eigen::Vector3f) + sizeof(std::int32_t)) +  // normals, labels
          ground_.memory_bytes() + smoother_.memory_bytes() +
-         pixels * sizeof(std::int32_t) +  // labeler component
+         2 * pixels * sizeof(std::int32_t) +  // labeler component, labelled pixels
          analyzer_.memory_bytes() + clusters * (2 * sizeof(Cluster) + sizeof(Proposal) + 64) +
          options_.proposals.max_remembered * sizeof(Eigen::Vector3f);
 }

@@ -1,5 +1,7 @@
 #include "sightline/perception/index_list.hpp"
 
+#include <array>
+
 #include "sightline/perception/fast_math.hpp"
 
 #if SIGHTLINE_X86_CLONES
@@ -9,8 +11,7 @@
 namespace sightline::perception {
 namespace {
 
-using Lister = std::size_t (*)(const std::int32_t* __restrict, std::size_t, std::int32_t,
-                               std::int32_t, std::int32_t* __restrict);
+using Lister = IndexListKernel::Lister;
 
 struct Above {
   static bool pass(std::int32_t v, std::int32_t reference) { return v > reference; }
@@ -72,11 +73,72 @@ template <class Test>
 }
 #endif
 
+#if SIGHTLINE_X86_CLONES
+// The positions 0..7 of the lanes set in an 8-bit mask, in order, packed 4 bits each from the
+// low end: the permutation that moves those lanes to the front (AVX2 has no compress).
+constexpr std::array<std::uint32_t, 256> compress_table() {
+  std::array<std::uint32_t, 256> table{};
+  for (std::uint32_t mask = 0; mask < 256; ++mask) {
+    std::uint32_t packed = 0;
+    int slot = 0;
+    for (std::uint32_t lane = 0; lane < 8; ++lane) {
+      if ((mask >> lane & 1U) != 0) packed |= lane << (4 * slot++);
+    }
+    table[mask] = packed;
+  }
+  return table;
+}
+constexpr std::array<std::uint32_t, 256> kCompress = compress_table();
+
+template <class Test>
+[[gnu::target("avx2")]] inline __m256i pass_mask_avx2(__m256i v, __m256i reference);
+template <>
+[[gnu::target("avx2")]] inline __m256i pass_mask_avx2<Above>(__m256i v, __m256i reference) {
+  return _mm256_cmpgt_epi32(v, reference);
+}
+template <>
+[[gnu::target("avx2")]] inline __m256i pass_mask_avx2<Equal>(__m256i v, __m256i reference) {
+  return _mm256_cmpeq_epi32(v, reference);
+}
+
+// 8 elements a step, as the AVX-512 kernel does 16: the passing lanes' positions are permuted
+// to the front by the table's permutation (unpacked with a variable shift) and all 8 lanes
+// stored at the count.
+template <class Test>
+[[gnu::target("avx2")]] std::size_t list_avx2(const std::int32_t* __restrict values, std::size_t n,
+                                              std::int32_t reference, std::int32_t first,
+                                              std::int32_t* __restrict out) {
+  const __m256i against = _mm256_set1_epi32(reference);
+  const __m256i nibble_shift = _mm256_setr_epi32(0, 4, 8, 12, 16, 20, 24, 28);
+  const __m256i nibble = _mm256_set1_epi32(0xF);
+  __m256i position =
+      _mm256_add_epi32(_mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7), _mm256_set1_epi32(first));
+  const __m256i step = _mm256_set1_epi32(8);
+  std::size_t count = 0;
+  std::size_t i = 0;
+  for (; i + 8 <= n; i += 8) {
+    const __m256i v = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(values + i));
+    const auto pass = static_cast<std::uint32_t>(
+        _mm256_movemask_ps(_mm256_castsi256_ps(pass_mask_avx2<Test>(v, against))));
+    const __m256i order = _mm256_and_si256(
+        _mm256_srlv_epi32(_mm256_set1_epi32(static_cast<int>(kCompress[pass])), nibble_shift),
+        nibble);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out + count),
+                        _mm256_permutevar8x32_epi32(position, order));
+    count += static_cast<std::size_t>(__builtin_popcount(pass));
+    position = _mm256_add_epi32(position, step);
+  }
+  return count + list_scalar<Test>(values + i, n - i, reference,
+                                   first + static_cast<std::int32_t>(i), out + count);
+}
+#endif
+
 template <class Test>
 Lister pick_lister() {
 #if SIGHTLINE_X86_CLONES
   __builtin_cpu_init();  // (this runs during static initialisation, before main)
   if (__builtin_cpu_supports("x86-64-v4")) return list_avx512<Test>;
+  if (__builtin_cpu_supports("avx2")) return list_avx2<Test>;
 #endif
   return list_scalar<Test>;
 }
@@ -87,6 +149,18 @@ const Lister kListAbove = pick_lister<Above>();
 const Lister kListEqual = pick_lister<Equal>();
 
 }  // namespace
+
+std::vector<IndexListKernel> index_list_kernels() {
+  std::vector<IndexListKernel> kernels{{"portable", list_scalar<Above>, list_scalar<Equal>}};
+#if SIGHTLINE_X86_CLONES
+  if (__builtin_cpu_supports("avx2"))
+    kernels.push_back({"avx2", list_avx2<Above>, list_avx2<Equal>});
+  if (__builtin_cpu_supports("x86-64-v4")) {
+    kernels.push_back({"avx512", list_avx512<Above>, list_avx512<Equal>});
+  }
+#endif
+  return kernels;
+}
 
 std::size_t list_indices_above(const std::int32_t* __restrict values, std::size_t n,
                                std::int32_t threshold, std::int32_t first,

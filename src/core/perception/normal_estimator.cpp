@@ -141,6 +141,15 @@ void NormalEstimator::estimate(const RangeImage& image,
   }
 }
 
+void NormalEstimator::estimate_at(const RangeImage& image, std::span<const std::int32_t> pixels,
+                                  std::vector<Eigen::Vector3f>& normals) const {
+  const int cols = image.cols;
+  for (const std::int32_t p : pixels) {
+    const int row = p / cols;
+    estimate_pixel(image, row, p - row * cols, normals);
+  }
+}
+
 void NormalEstimator::estimate_pixel(const RangeImage& image, int row, int col,
                                      std::vector<Eigen::Vector3f>& normals) const {
   const int rows = image.rows;

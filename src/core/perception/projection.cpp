@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "sightline/perception/fast_math.hpp"
+#include "sightline/perception/index_list.hpp"
 
 namespace sightline::perception {
 namespace {
@@ -16,20 +17,22 @@ constexpr std::int32_t kOutsideRange = std::numeric_limits<std::int32_t>::min();
 constexpr std::int32_t kOutsideElevation = kOutsideRange + 1;
 // The gather's winners lie scattered over the window's storage (a cache miss each, ~70 % of the
 // gather's time without this); their indices are known from the index image it reads in order, so
-// the point this many pixels ahead is prefetched (32 to 256 measured: 96 to 256 equally good).
+// the point of the occupied pixel this many ahead is prefetched (measured over all pixels, 32 to
+// 256: 96 to 256 equally good).
 constexpr std::size_t kPrefetchPixels = 128;
 // The scatter's keys: a firing's points land in as many rows, and the next firings in the next
 // columns of the same rows, so the key line two ahead in the row (16 keys = 128 B) is the one
 // the sweep needs soon. Measured 8 / 16 / 32: 16 best.
 constexpr int kKeyPrefetch = 16;
-constexpr CloudPoint kZeroPoint{};
 }  // namespace
 
 Projector::Projector(const ProjectionOptions& options)
     : options_(options),
       pixels_(static_cast<std::size_t>(options.rows) * options.cols),
       keys_(pixels_ + kKeyPrefetch, kNoPoint),
-      staged_(kStagedPixels) {
+      occupied_(pixels_),
+      staged_(kStagedPixels),
+      staged_xyz_(3 * kStagedPixels) {
   const double span = (options.elevation_max_deg - options.elevation_min_deg) * kDegToRad;
   row_step_rad_ = span / options.rows;
   col_step_rad_ = 2.0 * kPi / options.cols;
@@ -167,7 +170,9 @@ void Projector::scatter(const Chunk& chunk, int n, std::uint32_t first_index,
 namespace {
 
 // Range, point index and filled flag of every pixel from its key, and the keys reset for the
-// next projection (vectorised). Returns the occupied pixels.
+// next projection (vectorised). Returns the occupied pixels. An empty pixel that had a range in
+// the last image gets the index kStale: its xyz and intensity are still the last image's.
+constexpr std::int32_t kStale = -2;
 [[gnu::noinline]] SIGHTLINE_VECTOR_CLONES std::uint32_t unpack_keys(
     std::uint64_t* __restrict keys, std::size_t n, float* __restrict range,
     std::int32_t* __restrict index, std::uint8_t* __restrict filled) {
@@ -175,8 +180,9 @@ namespace {
   for (std::size_t px = 0; px < n; ++px) {
     const std::uint64_t key = keys[px];
     const bool empty = key == kNoPoint;
+    const std::int32_t none = range[px] > 0.0F ? kStale : -1;
     range[px] = empty ? 0.0F : std::bit_cast<float>(static_cast<std::uint32_t>(key >> 32));
-    index[px] = empty ? -1 : static_cast<std::int32_t>(static_cast<std::uint32_t>(key));
+    index[px] = empty ? none : static_cast<std::int32_t>(static_cast<std::uint32_t>(key));
     filled[px] = 0;
     occupied += empty ? 0 : 1;
     keys[px] = kNoPoint;
@@ -184,59 +190,74 @@ namespace {
   return occupied;
 }
 
-// The staged winners of n pixels into the xyz and intensity images (vectorised); an empty pixel
-// gets zeros. With kTransform the staged points are in the world frame.
+// The staged winners of n occupied pixels as x, y, z arrays (vectorised); with kTransform the
+// staged points are in the world frame.
 template <bool kTransform>
-[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void write_pixels(const CloudPoint* __restrict staged,
-                                                            const std::int32_t* __restrict index,
-                                                            int n, const WorldToLidar& transform,
-                                                            float* __restrict xyz,
-                                                            float* __restrict intensity) {
+[[gnu::noinline]] SIGHTLINE_VECTOR_CLONES void staged_xyz(const CloudPoint* __restrict staged,
+                                                          int n, const WorldToLidar& transform,
+                                                          float* __restrict x_out,
+                                                          float* __restrict y_out,
+                                                          float* __restrict z_out) {
   const WorldToLidar t = transform;
   for (int k = 0; k < n; ++k) {
     float x = staged[k].x;
     float y = staged[k].y;
     float z = staged[k].z;
     if constexpr (kTransform) t.apply(staged[k], x, y, z);
-    const bool empty = index[k] < 0;
-    xyz[3 * k] = empty ? 0.0F : x;
-    xyz[3 * k + 1] = empty ? 0.0F : y;
-    xyz[3 * k + 2] = empty ? 0.0F : z;
-    intensity[k] = empty ? 0.0F : staged[k].intensity;
+    x_out[k] = x;
+    y_out[k] = y;
+    z_out[k] = z;
   }
 }
 
 }  // namespace
 
-// Sequential over the pixels in blocks: the winning points, scattered over `points` (a cache
-// miss each), are copied into a small staging block with the one pixel index known this many
-// pixels ahead prefetched; then a vectorised pass writes the block's pixels. `points` is what
-// the keys' index counts in.
+// Over the occupied pixels only (about a third of the image), in blocks: the winning points,
+// scattered over `points` (a cache miss each), are copied into a small staging block with the
+// point of the pixel this many entries ahead prefetched; a vectorised pass transforms the block;
+// then its pixels are written. Empty pixels are zero: of those, only the ones the last image
+// had a range in (measured or filled; nothing else writes xyz or intensity) are cleared, not the
+// whole image. `points` is what the keys' index counts in.
 template <bool kTransform>
 void Projector::gather(RangeImage& image, ProjectionCounters& counters, const CloudPoint* points,
-                       std::size_t point_count, const WorldToLidar& transform) {
+                       const WorldToLidar& transform) {
   counters.occupied_pixels = unpack_keys(keys_.data(), pixels_, image.range.data(),
                                          image.index.data(), image.filled.data());
-  const std::int32_t* index = image.index.data();
+  std::int32_t* index = image.index.data();
+  float* xyz = image.xyz.data()->data();
+  float* intensity = image.intensity.data();
+  std::int32_t* listed = occupied_.data();
+  const std::size_t stale = list_indices_equal(index, pixels_, kStale, 0, listed);
+  for (std::size_t k = 0; k < stale; ++k) {
+    const std::size_t p = static_cast<std::size_t>(listed[k]);
+    xyz[3 * p] = 0.0F;
+    xyz[3 * p + 1] = 0.0F;
+    xyz[3 * p + 2] = 0.0F;
+    intensity[p] = 0.0F;
+    index[p] = -1;
+  }
+  const std::int32_t* occupied = listed;
+  const std::size_t n = list_indices_above(index, pixels_, -1, 0, listed);
   CloudPoint* __restrict staged = staged_.data();
-  // With no points there is no point 0 (and every pixel is empty).
-  const CloudPoint* base = point_count == 0 ? &kZeroPoint : points;
-  const std::size_t n = pixels_;
+  float* __restrict bx = staged_xyz_.data();
+  float* __restrict by = bx + kStagedPixels;
+  float* __restrict bz = by + kStagedPixels;
   for (std::size_t first = 0; first < n; first += kStagedPixels) {
     const std::size_t count = std::min(kStagedPixels, n - first);
     for (std::size_t k = 0; k < count; ++k) {
-      const std::size_t px = first + k;
-      if (px + kPrefetchPixels < n) {
-        // An empty pixel ahead prefetches point 0 (cached, harmless): no branch to mispredict.
-        const std::int32_t ahead = index[px + kPrefetchPixels];
-        __builtin_prefetch(base + (ahead < 0 ? 0 : ahead));
-      }
-      // An empty pixel copies point 0 and write_pixels zeroes it (a select of the index: GCC
-      // compiles a select of the point, or of its address, into a branch, measurably slower).
-      staged[k] = base[index[px] < 0 ? 0 : index[px]];
+      const std::size_t j = first + k;
+      if (j + kPrefetchPixels < n)
+        __builtin_prefetch(points + index[occupied[j + kPrefetchPixels]]);
+      staged[k] = points[index[occupied[j]]];
     }
-    write_pixels<kTransform>(staged, index + first, static_cast<int>(count), transform,
-                             image.xyz[first].data(), image.intensity.data() + first);
+    staged_xyz<kTransform>(staged, static_cast<int>(count), transform, bx, by, bz);
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t p = static_cast<std::size_t>(occupied[first + k]);
+      xyz[3 * p] = bx[k];
+      xyz[3 * p + 1] = by[k];
+      xyz[3 * p + 2] = bz[k];
+      intensity[p] = staged[k].intensity;
+    }
   }
 }
 
@@ -253,7 +274,7 @@ ProjectionCounters Projector::project(std::span<const CloudPoint> cloud, RangeIm
                  chunk.outside_range, chunk.outside_elevation);
     scatter(chunk, n, static_cast<std::uint32_t>(first), counters);
   }
-  gather<false>(image, counters, cloud.data(), cloud.size(), unused);
+  gather<false>(image, counters, cloud.data(), unused);
   return counters;
 }
 
@@ -274,7 +295,7 @@ ProjectionCounters Projector::project(const AccumulationWindow& window, const Ti
       scatter(chunk, n, window.slot_first(s) + static_cast<std::uint32_t>(first), counters);
     }
   }
-  gather<true>(image, counters, window.storage(), window.capacity_points(), transform);
+  gather<true>(image, counters, window.storage(), transform);
   return counters;
 }
 
