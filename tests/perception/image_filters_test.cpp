@@ -228,5 +228,44 @@ TEST(Normals, APlaneGivesItsNormalTowardTheSensor) {
   EXPECT_GT(checked, 500);  // 5 rows x 120 columns
 }
 
+// estimate_at computes dense rows whole (vectorised) and sparse ones pixel by pixel: both give
+// the whole-image estimate's bits, at every listed pixel including the wrapping columns, and
+// leave the unlisted ones alone.
+TEST(Normals, ListedPixelsGetTheWholeImageNormalsDenseRowsAndSparseAlike) {
+  const ProjectionOptions o = small_image();
+  test::Scene scene;
+  scene.planes.push_back({Eigen::Vector3d(0, 0, -1.0), Eigen::Vector3d(0, 0, 1), 30.0F, 1});
+  scene.planes.push_back({Eigen::Vector3d(0, 2.0, 0), Eigen::Vector3d(0, -1, 0), 20.0F, 2});
+  scene.boxes.push_back({Eigen::Vector3d(2.0, -0.5, -1.0), Eigen::Vector3d(2.4, 0.2, 0.3)});
+  scene.noise_m = 0.01;
+  std::vector<int> truth;
+  RangeImage image(o);
+  Projector(o).project(test::cast(scene, o, truth).view(), image);
+  const NormalEstimator estimator(o, NormalOptions{});
+  std::vector<Eigen::Vector3f> expected(image.pixels());
+  estimator.estimate(image, expected);
+
+  std::vector<std::int32_t> every_valid;
+  std::vector<std::int32_t> sparse;  // every seventh valid pixel: no row is dense
+  for (std::int32_t p = 0; p < static_cast<std::int32_t>(image.pixels()); ++p) {
+    if (!image.valid(p)) continue;
+    every_valid.push_back(p);
+    if (every_valid.size() % 7 == 0) sparse.push_back(p);
+  }
+  ASSERT_GT(every_valid.size(), image.pixels() / 2);
+  const Eigen::Vector3f untouched(7.0F, 7.0F, 7.0F);
+  for (const std::vector<std::int32_t>* listed : {&every_valid, &sparse}) {
+    std::vector<Eigen::Vector3f> normals(image.pixels(), untouched);
+    estimator.estimate_at(image, *listed, normals);
+    std::size_t next = 0;
+    for (std::int32_t p = 0; p < static_cast<std::int32_t>(image.pixels()); ++p) {
+      const bool is_listed = next < listed->size() && (*listed)[next] == p;
+      next += is_listed ? 1 : 0;
+      ASSERT_EQ(normals[p], is_listed ? expected[p] : untouched)
+          << "pixel " << p << (listed == &sparse ? " (sparse list)" : " (dense list)");
+    }
+  }
+}
+
 }  // namespace
 }  // namespace sightline::perception

@@ -70,9 +70,10 @@ class NormalEstimator {
   NormalEstimator(const ProjectionOptions& projection, const NormalOptions& options);
   void retune(const NormalOptions& options) { options_ = options; }
   void estimate(const RangeImage& image, std::vector<Eigen::Vector3f>& normals) const;
-  // The normals of the listed pixels only, the same bits as estimate() gives them; the other
-  // entries are left as they are. The frame needs normals only inside clusters, a few percent of
-  // the image.
+  // The normals of the listed pixels only (in image order), the same bits as estimate() gives
+  // them; the other entries are left as they are. The frame needs normals only inside clusters:
+  // a few percent of the image underground, more in a bright town. Rows dense in listed pixels
+  // are computed whole, vectorised, the others pixel by pixel.
   void estimate_at(const RangeImage& image, std::span<const std::int32_t> pixels,
                    std::vector<Eigen::Vector3f>& normals) const;
 
@@ -81,9 +82,10 @@ class NormalEstimator {
                       std::vector<Eigen::Vector3f>& normals) const;
 
   NormalOptions options_;
-  // Row scratch of estimate() (a const call that allocates nothing): xyz of three image rows
-  // as separate x, y, z arrays.
+  // Row scratch of estimate() and estimate_at() (const calls that allocate nothing): xyz of
+  // three image rows as separate x, y, z arrays, and one row of normals.
   mutable std::vector<float> rows_xyz_;
+  mutable std::vector<float> row_normals_;
 };
 
 }  // namespace sightline::perception

@@ -210,20 +210,22 @@ template <int L, class AnyLane>
     const I valid = x == x;
     I pending = valid;  // -1 lanes: still looking
     I found = {};
+    I row_offset = {};  // k in every lane
     F ex = zero;
     F ey = zero;
     F ez = zero;
     for (int k = 1; k <= reach && AnyLane::any(pending); ++k) {
       const float* b = below[k - 1];
-      const F bx = load_lanes<F>(b + s);
-      const F e0 = x - bx;
+      const F e0 = x - load_lanes<F>(b + s);
       const F e1 = y - load_lanes<F>(b + stride + s);
       const F e2 = z - load_lanes<F>(b + 2 * stride + s);
-      const I take = pending & (bx == bx);
+      row_offset += 1;
+      // A pending lane's x is a number, so e0 is NaN exactly where the pixel below is empty.
+      const I take = pending & (e0 == e0);
       ex = take ? e0 : ex;
       ey = take ? e1 : ey;
       ez = take ? e2 : ez;
-      found = take ? I{} + k : found;
+      found = take ? row_offset : found;
       const I far = e0 * e0 + (e1 * e1 + e2 * e2) >= base2;
       pending &= ~(take & far);
     }

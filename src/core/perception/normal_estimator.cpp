@@ -1,4 +1,5 @@
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "sightline/perception/fast_math.hpp"
@@ -104,7 +105,9 @@ struct RowView {
 }  // namespace
 
 NormalEstimator::NormalEstimator(const ProjectionOptions& projection, const NormalOptions& options)
-    : options_(options), rows_xyz_(static_cast<std::size_t>(projection.cols) * 9) {}
+    : options_(options),
+      rows_xyz_(static_cast<std::size_t>(projection.cols) * 9),
+      row_normals_(static_cast<std::size_t>(projection.cols) * 3) {}
 
 void NormalEstimator::estimate(const RangeImage& image,
                                std::vector<Eigen::Vector3f>& normals) const {
@@ -143,10 +146,52 @@ void NormalEstimator::estimate(const RangeImage& image,
 
 void NormalEstimator::estimate_at(const RangeImage& image, std::span<const std::int32_t> pixels,
                                   std::vector<Eigen::Vector3f>& normals) const {
+  const int rows = image.rows;
   const int cols = image.cols;
-  for (const std::int32_t p : pixels) {
-    const int row = p / cols;
-    estimate_pixel(image, row, p - row * cols, normals);
+  const float max_jump = static_cast<float>(options_.max_range_ratio_jump);
+  const float* xyz = image.xyz.data()->data();
+  const std::size_t n = static_cast<std::size_t>(cols);
+  // The ring of estimate(), remembering which row each slot holds: a run of dense rows loads
+  // each row once.
+  int loaded[3] = {-1, -1, -1};
+  const auto slot = [&](int row, int axis) {
+    return rows_xyz_.data() + ((row % 3) * 3 + axis) * n;
+  };
+  const auto load = [&](int row) {
+    if (loaded[row % 3] == row) return;
+    deinterleave_xyz(xyz + 3 * n * row, cols, slot(row, 0), slot(row, 1), slot(row, 2));
+    loaded[row % 3] = row;
+  };
+  const auto view = [&](int r) {
+    return RowView{slot(r, 0), slot(r, 1), slot(r, 2), image.range.data() + n * r};
+  };
+  // A pixel costs about as much as a fortieth of a vectorised row (both measured in
+  // instructions): rows with more listed pixels than a quarter of the columns are done whole.
+  const std::size_t dense = std::max<std::size_t>(n / 4, 1);
+  std::size_t k = 0;
+  while (k < pixels.size()) {
+    const int row = pixels[k] / cols;
+    const std::int32_t row_end = (row + 1) * cols;
+    std::size_t end = k;
+    while (end < pixels.size() && pixels[end] < row_end) ++end;
+    if (row > 0 && row + 1 < rows && cols >= 3 && end - k >= dense) {
+      for (const int r : {row - 1, row, row + 1}) load(r);
+      float* row_normals = row_normals_.data();
+      normals_row(view(row), view(row + 1), view(row - 1), max_jump, cols, row_normals);
+      for (std::size_t j = k; j < end; ++j) {
+        const int col = pixels[j] - row * cols;
+        if (col == 0 || col + 1 == cols) {
+          estimate_pixel(image, row, col, normals);  // the wrapping columns
+        } else {
+          normals[pixels[j]] = Eigen::Vector3f(row_normals[3 * col], row_normals[3 * col + 1],
+                                               row_normals[3 * col + 2]);
+        }
+      }
+    } else {
+      for (std::size_t j = k; j < end; ++j)
+        estimate_pixel(image, row, pixels[j] - row * cols, normals);
+    }
+    k = end;
   }
 }
 
