@@ -45,6 +45,39 @@ double DepthPanorama::depth_along(const Eigen::Vector3d& eye_world,
   return (point_world - eye_world).norm();
 }
 
+double DepthPanorama::hit_along(const Eigen::Vector3d& eye_world, const Eigen::Vector3d& dir_world,
+                                double max_range_m) const {
+  constexpr double kNone = std::numeric_limits<double>::infinity();
+  constexpr double kFirst = 0.3;  // m: nearer, the range image holds nothing
+  constexpr double kGrowth = 0.005;
+  if (!valid) return kNone;
+  const Eigen::Matrix3d R_lidar_world = pose.rotation.toRotationMatrix().transpose();
+  const Eigen::Vector3d eye = R_lidar_world * (eye_world - pose.position);
+  const Eigen::Vector3d dir = R_lidar_world * dir_world;
+  const double e0 = projection.elevation_min_deg * kDegToRad;
+  const double rows_per_rad =
+      projection.rows / ((projection.elevation_max_deg - projection.elevation_min_deg) * kDegToRad);
+  const double cols_per_rad = projection.cols / (2.0 * std::numbers::pi);
+  for (double s = kFirst; s <= max_range_m; s += std::max(0.01, kGrowth * s)) {
+    const Eigen::Vector3d q = eye + dir * s;  // in the LiDAR frame
+    const double horizontal = std::hypot(q.x(), q.y());
+    const double row_f = (std::atan2(q.z(), horizontal) - e0) * rows_per_rad;
+    if (!(row_f >= 0.0) || row_f >= projection.rows) continue;
+    double azimuth = std::atan2(-q.y(), q.x());  // clockwise from x, as the Velodyne
+    if (azimuth < 0.0) azimuth += 2.0 * std::numbers::pi;
+    int col = static_cast<int>(azimuth * cols_per_rad);
+    if (col >= projection.cols) col -= projection.cols;
+    const float r = range[static_cast<std::size_t>(static_cast<int>(row_f) * projection.cols + col)];
+    const double d = q.norm();
+    if (!(r > 0.0F) || d < r) continue;
+    // Back to where the ray met that range: |q| grows by (q . dir) / |q| per metre along it.
+    const double rate = q.dot(dir) / d;
+    const double back = rate > 1e-3 ? (d - r) / rate : 0.0;
+    return std::max(kFirst, s - std::min(back, std::max(0.01, kGrowth * s)));
+  }
+  return kNone;
+}
+
 DepthExchange::DepthExchange(const perception::ProjectionOptions& projection)
     : buffers_(3, DepthPanorama(projection)) {}
 

@@ -1,5 +1,7 @@
 #include "sightline/mission/detection_step.hpp"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -68,11 +70,25 @@ DetectionStep::Located DetectionStep::locate(const detection::Detection& d,
       return out;
     }
   }
-  // Otherwise the LiDAR surface along the bearing.
-  const double r = depth.depth_along(eye, ray);
-  if (!std::isfinite(r) || r > options_.max_range_m) return out;
-  out.range_m = r;
-  out.world = eye + ray * r;
+  // Otherwise the LiDAR surface under the box: the rays through a 3 x 3 grid over its inner
+  // half, each marched from the eye through the panorama, and the lowest third of their hits. A
+  // ray through the centre of a thin or small object's box may pass beside it and hit the wall
+  // behind; three rays on the object suffice.
+  std::array<double, 9> hits{};
+  std::size_t count = 0;
+  for (const double fy : {0.25, 0.5, 0.75}) {
+    for (const double fx : {0.25, 0.5, 0.75}) {
+      const double u = d.box.x0 + fx * (d.box.x1 - d.box.x0);
+      const double v = d.box.y0 + fy * (d.box.y1 - d.box.y0);
+      const double r = depth.hit_along(
+          eye, pixel_ray_world(T_world_camera, hfov_deg, width, height, u, v), options_.max_range_m);
+      if (std::isfinite(r)) hits[count++] = r;
+    }
+  }
+  if (count == 0) return out;
+  std::sort(hits.begin(), hits.begin() + static_cast<std::ptrdiff_t>(count));
+  out.range_m = hits[(count - 1) / 3];
+  out.world = eye + ray * out.range_m;
   out.ok = true;
   return out;
 }

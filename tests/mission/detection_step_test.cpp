@@ -9,6 +9,7 @@
 #include <numbers>
 #include <vector>
 
+#include "sightline/perception/projection.hpp"
 #include "sightline/planner/waypoint_planner.hpp"
 
 namespace sightline::mission {
@@ -60,6 +61,44 @@ drivers::CapturedFrame frame_of(int w, int h) {
 
 detection::Detection box_at(int cls, float cx, float cy, float half, float confidence) {
   return {cls, confidence, {cx - half, cy - half, cx + half, cy + half}};
+}
+
+// A range image of the LiDAR frame at the origin: `range_of(direction)` for each pixel centre's
+// unit direction (0 where it returns 0).
+template <class RangeOf>
+perception::RangeImage panorama_of(RangeOf range_of) {
+  const perception::ProjectionOptions o;
+  perception::RangeImage image(o);
+  const perception::Projector grid(o);
+  for (int row = 0; row < o.rows; ++row) {
+    for (int col = 0; col < o.cols; ++col) {
+      const double el = grid.elevation_of_row_rad(row);
+      const double az = grid.azimuth_of_col_rad(col);  // clockwise from x
+      const Eigen::Vector3d dir(std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az),
+                                std::sin(el));
+      image.range[static_cast<std::size_t>(row) * o.cols + col] =
+          static_cast<float>(range_of(dir));
+    }
+  }
+  return image;
+}
+
+// A wall across x = 10 m in front of the LiDAR.
+double wall_at_10(const Eigen::Vector3d& dir) { return dir.x() > 0.1 ? 10.0 / dir.x() : 0.0; }
+
+TEST(DepthPanorama, ARayFromAnEyeAwayFromTheLidarMeetsTheWallWhereItIs) {
+  DepthPanorama depth{perception::ProjectionOptions{}};
+  depth.assign(panorama_of(wall_at_10), perception::TimedPose{}, 0);
+  // The robot walked on: the eye is 1.5 m left of where the LiDAR was, looking 20 deg left.
+  const Eigen::Vector3d eye(0.0, 1.5, 0.0);
+  const Eigen::Vector3d dir(std::cos(20 * kDeg), std::sin(20 * kDeg), 0.0);
+  const double expected = 10.0 / std::cos(20 * kDeg);
+  // Within a pixel's size (0.2 deg at 10 m: 3.5 cm) of the wall.
+  EXPECT_NEAR(depth.hit_along(eye, dir, 40.0), expected, 0.05);
+  // The LiDAR's own range along that direction puts the point 0.4 m short of the wall.
+  EXPECT_GT(std::abs(depth.depth_along(eye, dir) - expected), 0.3);
+  EXPECT_TRUE(std::isinf(depth.hit_along(eye, dir, 8.0))) << "beyond the range asked for";
+  EXPECT_TRUE(std::isinf(depth.hit_along(eye, -dir, 40.0))) << "nothing behind";
 }
 
 TEST(DetectionGeometry, APixelsRayAndTheProjectionOfAPointOnItAgree) {
@@ -140,6 +179,27 @@ TEST_F(DetectionStepTest, ABoxAwayFromTheViewsObjectTakesItsRangeFromTheLiDARAlo
   const double bearing = std::atan2(-d.world[1], d.world[0]) / kDeg;
   const double expected = std::atan((500.0 - 320.0) / (320.0 / std::tan(30 * kDeg))) / kDeg;
   EXPECT_NEAR(bearing, expected, 1e-6);
+}
+
+TEST_F(DetectionStepTest, ABoxWhoseCentreMissesAThinObjectTakesTheObjectsRange) {
+  // A pole 6 m away, 0.8 deg wide and 1.5 deg left of the axis, in front of a wall 10 m away.
+  depth_.assign(panorama_of([](const Eigen::Vector3d& dir) {
+                  const double left_deg = std::atan2(dir.y(), dir.x()) / kDeg;
+                  return std::abs(left_deg - 1.5) < 0.4 ? 6.0 / dir.x() : wall_at_10(dir);
+                }),
+                perception::TimedPose{}, 0);
+  // The box is 6 deg wide about the axis: its centre ray passes right of the pole, the rays
+  // through its left quarter (1.5 deg left) hit it.
+  const double f = 320.0 / std::tan(30 * kDeg);
+  const auto half = static_cast<float>(f * std::tan(3 * kDeg));
+  detector_.next = {box_at(5, 320, 240, half, 0.8F)};
+  CameraGeometry front;  // at the LiDAR origin, looking along x
+  const drivers::CapturedFrame frame = frame_of(640, 480);
+  step_.process_static("front", front, frame, perception::TimedPose{}, 6.0, depth_, sink_);
+  ASSERT_EQ(sink_.detections.size(), 1U);
+  EXPECT_NEAR(sink_.detections[0].range_m, 6.0 / std::cos(1.5 * kDeg), 0.05);
+  EXPECT_NEAR(sink_.detections[0].world[0], 6.0, 0.05) << "on the box's central bearing";
+  EXPECT_NEAR(sink_.detections[0].world[1], 0.0, 1e-6);
 }
 
 TEST_F(DetectionStepTest, DetectionsOfTheSameClassWithinAMetreRefineOneReport) {

@@ -27,6 +27,14 @@ struct DepthPanorama {
   // from it), and the distance from the eye to that pixel's point. Infinity where the LiDAR saw
   // nothing or before the first frame.
   double depth_along(const Eigen::Vector3d& eye_world, const Eigen::Vector3d& dir_world) const;
+  // Distance from `eye_world` along the world unit direction `dir_world` to the first surface
+  // the LiDAR saw from its own origin: the ray is marched outward (steps of 0.5 % of the
+  // distance, from 0.3 m to `max_range_m`) until a point lies at or behind the range of the
+  // panorama pixel it falls in. Unlike depth_along it holds when the eye is metres from where
+  // the LiDAR was (the robot walks on between the frame and the capture). Infinity where
+  // nothing was hit.
+  double hit_along(const Eigen::Vector3d& eye_world, const Eigen::Vector3d& dir_world,
+                   double max_range_m) const;
 
   perception::ProjectionOptions projection;
   perception::TimedPose pose;
