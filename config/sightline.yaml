@@ -160,7 +160,7 @@ detector:
   input_width: 256             # the network input the image is letterboxed to (the model's) [px]
   input_height: 192            # ... and its height (4:3 frames fill it) [px]
   class_names: [backpack, survivor, drill, fire_extinguisher, helmet, rope, vent]  # model order
-  confidence_threshold: 0.25   # detections below this confidence are dropped
+  confidence_threshold: 0.35   # tuned for the shipped model: detections below are dropped
   nms_iou: 0.45                # a box overlapping a kept one of its class by more is suppressed
   layout: auto                 # auto | yolov5 | yolov8 (auto: from the output's shape)
   max_detections: 100          # detections kept per image, highest confidence first

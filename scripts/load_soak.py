@@ -320,7 +320,9 @@ def run_soak(args):
             writer.writerow(s)
             f.flush()
             print(f"  {s}", flush=True)
-    player.send_signal(signal.SIGINT)
+    # SIGTERM, not SIGINT: `sightline play` keeps the default dispositions, and a shell that
+    # starts this script in the background has set SIGINT to ignored (the player kept playing).
+    player.send_signal(signal.SIGTERM)
     player.wait()
     final = daemon.stop()
     statsd.close()

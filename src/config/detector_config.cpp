@@ -99,6 +99,9 @@ detector::DetectorOptions default_detector_options() {
   o.model_path = kShippedDetectorModel;
   o.input_width = 256;  // the shipped model's input: 4:3 frames fill it
   o.input_height = 192;
+  // The shipped model's operating point, chosen on missions the evaluation does not use
+  // (docs/detector.md, "Held-out figures"): above 0.25 it drops mostly false reports.
+  o.confidence_threshold = 0.35F;
   return o;
 }
 

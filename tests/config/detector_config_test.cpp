@@ -36,7 +36,7 @@ TEST(DetectorConfig, AbsentSectionGivesTheShippedModelRelativeToTheFile) {
   EXPECT_EQ(c.detector.input_width, 256);
   EXPECT_EQ(c.detector.input_height, 192);
   EXPECT_EQ(c.detector.class_names, kArtifacts);
-  EXPECT_FLOAT_EQ(c.detector.confidence_threshold, 0.25F);
+  EXPECT_FLOAT_EQ(c.detector.confidence_threshold, 0.35F);
 }
 
 TEST(DetectorConfig, EveryFieldIsRead) {

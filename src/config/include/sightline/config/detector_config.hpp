@@ -10,7 +10,8 @@ namespace sightline::config {
 // config/detector/sightline_artifacts.onnx, relative to the configuration file.
 inline constexpr const char* kShippedDetectorModel = "detector/sightline_artifacts.onnx";
 
-// DetectorOptions' own defaults with kind onnx, the shipped model and its 256 x 192 input.
+// DetectorOptions' own defaults with kind onnx, the shipped model, its 256 x 192 input and its
+// confidence threshold.
 detector::DetectorOptions default_detector_options();
 
 }  // namespace sightline::config
