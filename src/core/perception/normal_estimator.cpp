@@ -165,8 +165,8 @@ void NormalEstimator::estimate_at(const RangeImage& image, std::span<const std::
   const auto view = [&](int r) {
     return RowView{slot(r, 0), slot(r, 1), slot(r, 2), image.range.data() + n * r};
   };
-  // A pixel costs about as much as a fortieth of a vectorised row (both measured in
-  // instructions): rows with more listed pixels than a quarter of the columns are done whole.
+  // Alone a pixel costs about 130 instructions, a whole vectorised row about 40 per column
+  // (callgrind, AVX2): rows with more listed pixels than a quarter of the columns are done whole.
   const std::size_t dense = std::max<std::size_t>(n / 4, 1);
   std::size_t k = 0;
   while (k < pixels.size()) {
