@@ -195,6 +195,25 @@ void NormalEstimator::estimate_at(const RangeImage& image, std::span<const std::
   }
 }
 
+namespace {
+
+// u x v into m, turned toward the sensor (away from the centre's ray c): normals_row's
+// operations in its order.
+void turned_cross(const float* u, const float* v, const float* c, float* m) {
+  m[0] = u[1] * v[2] - u[2] * v[1];
+  m[1] = u[2] * v[0] - u[0] * v[2];
+  m[2] = u[0] * v[1] - u[1] * v[0];
+  if (m[0] * c[0] + (m[1] * c[1] + m[2] * c[2]) > 0.0F) {
+    m[0] = -m[0];
+    m[1] = -m[1];
+    m[2] = -m[2];
+  }
+}
+
+}  // namespace
+
+// Plain float arithmetic in normals_row's order, not Eigen's: its NEON kernels fuse multiplies
+// and adds, so on aarch64 the two would differ in the last bit.
 void NormalEstimator::estimate_pixel(const RangeImage& image, int row, int col,
                                      std::vector<Eigen::Vector3f>& normals) const {
   const int rows = image.rows;
@@ -204,37 +223,38 @@ void NormalEstimator::estimate_pixel(const RangeImage& image, int row, int col,
   normals[p].setZero();
   const float r = image.range[p];
   if (r <= 0.0F) return;
-  const Eigen::Vector3f& centre = image.xyz[p];
+  const float* centre = image.xyz[p].data();
   // Neighbours in order right, up, left, down; a missing one has ok = false.
   const int neighbour[4] = {row * cols + (col + 1 == cols ? 0 : col + 1),
                             row + 1 < rows ? p + cols : -1,
                             row * cols + (col == 0 ? cols - 1 : col - 1), row > 0 ? p - cols : -1};
-  Eigen::Vector3f d[4] = {Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero(), Eigen::Vector3f::Zero(),
-                          Eigen::Vector3f::Zero()};
+  float d[4][3] = {};
   bool ok[4];
   for (int k = 0; k < 4; ++k) {
     const int q = neighbour[k];
     ok[k] = q >= 0 && image.range[q] > 0.0F && std::fabs(image.range[q] - r) <= max_jump * r;
-    if (ok[k]) d[k] = image.xyz[q] - centre;
+    if (!ok[k]) continue;
+    for (int i = 0; i < 3; ++i) d[k][i] = image.xyz[q][i] - centre[i];
   }
   // Area-weighted mean of the pair normals: the raw cross products (each turned toward the
   // sensor) are summed and normalised once. With all four neighbours (the common case) and
   // no fold, the four pair products sum to cross(right - left, up - down): one product.
-  Eigen::Vector3f sum;
+  float sum[3] = {0.0F, 0.0F, 0.0F};
   if (ok[0] && ok[1] && ok[2] && ok[3]) {
-    sum = (d[0] - d[2]).cross(d[1] - d[3]);
-    if (sum.dot(centre) > 0.0F) sum = -sum;
+    const float u[3] = {d[0][0] - d[2][0], d[0][1] - d[2][1], d[0][2] - d[2][2]};
+    const float v[3] = {d[1][0] - d[3][0], d[1][1] - d[3][1], d[1][2] - d[3][2]};
+    turned_cross(u, v, centre, sum);
   } else {
-    sum.setZero();
     for (int k = 0; k < 4; ++k) {
       const int k2 = (k + 1) & 3;
       if (!ok[k] || !ok[k2]) continue;
-      const Eigen::Vector3f n = d[k].cross(d[k2]);
-      sum += n.dot(centre) > 0.0F ? -n : n;
+      float m[3];
+      turned_cross(d[k], d[k2], centre, m);
+      for (int i = 0; i < 3; ++i) sum[i] += m[i];
     }
   }
-  const float len = sum.norm();
-  if (len > 0.0F) normals[p] = sum / len;
+  const float len = std::sqrt(sum[0] * sum[0] + (sum[1] * sum[1] + sum[2] * sum[2]));
+  if (len > 0.0F) normals[p] = Eigen::Vector3f(sum[0] / len, sum[1] / len, sum[2] / len);
 }
 
 }  // namespace sightline::perception
