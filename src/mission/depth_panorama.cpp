@@ -67,7 +67,8 @@ double DepthPanorama::hit_along(const Eigen::Vector3d& eye_world, const Eigen::V
     if (azimuth < 0.0) azimuth += 2.0 * std::numbers::pi;
     int col = static_cast<int>(azimuth * cols_per_rad);
     if (col >= projection.cols) col -= projection.cols;
-    const float r = range[static_cast<std::size_t>(static_cast<int>(row_f) * projection.cols + col)];
+    const float r =
+        range[static_cast<std::size_t>(static_cast<int>(row_f) * projection.cols + col)];
     const double d = q.norm();
     if (!(r > 0.0F) || d < r) continue;
     // Back to where the ray met that range: |q| grows by (q . dir) / |q| per metre along it.

@@ -80,8 +80,9 @@ DetectionStep::Located DetectionStep::locate(const detection::Detection& d,
     for (const double fx : {0.25, 0.5, 0.75}) {
       const double u = d.box.x0 + fx * (d.box.x1 - d.box.x0);
       const double v = d.box.y0 + fy * (d.box.y1 - d.box.y0);
-      const double r = depth.hit_along(
-          eye, pixel_ray_world(T_world_camera, hfov_deg, width, height, u, v), options_.max_range_m);
+      const double r =
+          depth.hit_along(eye, pixel_ray_world(T_world_camera, hfov_deg, width, height, u, v),
+                          options_.max_range_m);
       if (std::isfinite(r)) hits[count++] = r;
     }
   }

@@ -76,15 +76,16 @@ perception::RangeImage panorama_of(RangeOf range_of) {
       const double az = grid.azimuth_of_col_rad(col);  // clockwise from x
       const Eigen::Vector3d dir(std::cos(el) * std::cos(az), -std::cos(el) * std::sin(az),
                                 std::sin(el));
-      image.range[static_cast<std::size_t>(row) * o.cols + col] =
-          static_cast<float>(range_of(dir));
+      image.range[static_cast<std::size_t>(row) * o.cols + col] = static_cast<float>(range_of(dir));
     }
   }
   return image;
 }
 
 // A wall across x = 10 m in front of the LiDAR.
-double wall_at_10(const Eigen::Vector3d& dir) { return dir.x() > 0.1 ? 10.0 / dir.x() : 0.0; }
+double wall_at_10(const Eigen::Vector3d& dir) {
+  return dir.x() > 0.1 ? 10.0 / dir.x() : 0.0;
+}
 
 TEST(DepthPanorama, ARayFromAnEyeAwayFromTheLidarMeetsTheWallWhereItIs) {
   DepthPanorama depth{perception::ProjectionOptions{}};
