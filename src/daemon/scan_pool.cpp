@@ -23,8 +23,7 @@ void copy_scan(const Scan& from, Scan& to) {
 ScanPool::ScanPool(std::size_t buffers, std::size_t max_points, std::size_t max_firings)
     : scans_(std::max<std::size_t>(buffers, 1)), free_(scans_.size()), full_(scans_.size()) {
   for (std::uint32_t i = 0; i < scans_.size(); ++i) {
-    scans_[i].points.reserve(max_points);
-    scans_[i].firings.reserve(max_firings);
+    scans_[i].reserve_resident(max_points, max_firings);
     free_.push(i);
   }
 }

@@ -4,11 +4,44 @@
 
 #include <atomic>
 #include <cstdint>
+#include <fstream>
+#include <string>
 #include <thread>
 #include <vector>
 
 namespace sightline::daemon {
 namespace {
+
+// Resident anonymous memory of this process [KiB], from /proc/self/status.
+long rss_anon_kib() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("RssAnon:", 0) == 0) return std::stol(line.substr(8));
+  }
+  return -1;
+}
+
+// The ring's storage is written at construction, not page by page as the indices first go
+// round mid-mission: its memory is resident before any item is pushed, and stays so.
+TEST(DropOldestQueue, ItsRingIsResidentFromConstruction) {
+  struct Big {
+    char bytes[4096];
+  };
+  const long before = rss_anon_kib();
+  ASSERT_GT(before, 0);
+  DropOldestQueue<Big> queue(8192);  // a ring of 2 x 8192 slots of 4 KiB: 64 MiB
+  const long after = rss_anon_kib();
+  EXPECT_GT(after - before, 60 * 1024) << "KiB made resident by construction";
+  EXPECT_EQ(queue.counters().pushed, 0U) << "the warm-up is not counted";
+  EXPECT_EQ(queue.counters().depth, 0U);
+  Big item{};
+  item.bytes[0] = 7;
+  ASSERT_TRUE(queue.push(item));
+  Big out{};
+  ASSERT_TRUE(queue.pop(out));
+  EXPECT_EQ(out.bytes[0], 7);
+}
 
 TEST(DropOldestQueue, KeepsTheNewestItemsAndCountsTheOldestAsDropped) {
   DropOldestQueue<int> q(4);

@@ -1,6 +1,7 @@
 #pragma once
 // One revolution of the sensor, organised by firing so that no-return cells stay visible.
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -37,6 +38,18 @@ struct Scan {
 
   bool has_gap() const { return lost_packets > 0; }
   bool complete() const { return !partial; }
+
+  // Fixes the capacities (empty buffers) and writes every page of them now: reserved but
+  // untouched, the pages would be faulted in one by one as ever larger scans arrive, mid-mission,
+  // in the real-time loop, and the resident memory would creep up for hours.
+  void reserve_resident(std::size_t max_points, std::size_t max_firings) {
+    points.reserve(max_points);
+    firings.reserve(max_firings);
+    points.resize(max_points);
+    firings.resize(max_firings);
+    points.clear();
+    firings.clear();
+  }
 };
 
 }  // namespace sightline

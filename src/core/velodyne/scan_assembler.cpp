@@ -6,8 +6,7 @@
 namespace sightline {
 
 ScanAssembler::ScanAssembler(const ScanAssemblerOptions& options) : options_(options) {
-  current_.points.reserve(options_.max_points_per_scan);
-  current_.firings.reserve(options_.max_firings_per_scan);
+  current_.reserve_resident(options_.max_points_per_scan, options_.max_firings_per_scan);
   start_scan(true);  // the stream starts wherever the sensor happens to point
 }
 

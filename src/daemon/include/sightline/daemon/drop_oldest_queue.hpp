@@ -14,6 +14,7 @@
 #include <boost/lockfree/spsc_queue.hpp>
 #include <cstddef>
 #include <cstdint>
+#include <type_traits>
 #include <utility>
 
 namespace sightline::daemon {
@@ -31,7 +32,9 @@ template <class T>
 class DropOldestQueue {
  public:
   explicit DropOldestQueue(std::size_t capacity)
-      : capacity_(capacity == 0 ? 1 : capacity), ring_(2 * capacity_) {}
+      : capacity_(capacity == 0 ? 1 : capacity), ring_(2 * capacity_) {
+    touch_every_slot();
+  }
 
   DropOldestQueue(const DropOldestQueue&) = delete;
   DropOldestQueue& operator=(const DropOldestQueue&) = delete;
@@ -99,6 +102,18 @@ class DropOldestQueue {
     std::uint64_t seq;
     T value;
   };
+
+  // Fills the ring once and empties it, before any thread uses it: the ring's storage is
+  // allocated unconstructed, and its pages would otherwise be faulted in one by one as the
+  // indices first go round, mid-mission (resident memory creeping up for the first lap, and a
+  // page fault now and then in the real-time loop).
+  void touch_every_slot() {
+    if constexpr (std::is_default_constructible_v<T>) {
+      while (ring_.push(Slot{0, T{}})) {
+      }
+      ring_.consume_all([](const Slot&) {});
+    }
+  }
 
   void raise_mark(std::uint64_t mark) {
     // Only the producer writes the mark, so a plain compare-then-store is enough.
