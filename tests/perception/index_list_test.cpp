@@ -42,17 +42,23 @@ TEST(IndexList, HandMadeRowListsThePassingPositionsFromFirst) {
   EXPECT_EQ(listed(values, 0, 3, true), (std::vector<std::int32_t>{4, 11}));
 }
 
+// n values, `percent` % of them positive (1..5), the rest -4..0.
+std::vector<std::int32_t> random_values(std::mt19937& rng, std::size_t n, int percent) {
+  std::vector<std::int32_t> values(n);
+  for (auto& v : values) {
+    v = static_cast<int>(rng() % 100) < percent ? static_cast<std::int32_t>(rng() % 5 + 1)
+                                                : -static_cast<std::int32_t>(rng() % 5);
+  }
+  return values;
+}
+
 // Every length from 0 to 70 (whole 16-element steps, and tails of every size after them), at
 // densities from none to all, against the obvious loop.
 TEST(IndexList, EveryLengthAndDensityMatchesTheObviousLoop) {
   std::mt19937 rng(5);
   for (std::size_t n = 0; n <= 70; ++n) {
     for (const int percent : {0, 3, 50, 97, 100}) {
-      std::vector<std::int32_t> values(n);
-      for (auto& v : values) {
-        v = static_cast<int>(rng() % 100) < percent ? static_cast<std::int32_t>(rng() % 5 + 1)
-                                                    : -static_cast<std::int32_t>(rng() % 5);
-      }
+      const std::vector<std::int32_t> values = random_values(rng, n, percent);
       EXPECT_EQ(listed(values, 0, 17), reference(values, 0, 17))
           << "n " << n << ", " << percent << " % passing";
       EXPECT_EQ(listed(values, 0, 17, true), reference(values, 0, 17, true))
@@ -69,11 +75,7 @@ TEST(IndexList, EveryKernelThisCpuRunsMatchesTheObviousLoop) {
   for (const IndexListKernel& kernel : kernels) {
     for (std::size_t n = 0; n <= 70; ++n) {
       for (const int percent : {0, 3, 50, 97, 100}) {
-        std::vector<std::int32_t> values(n);
-        for (auto& v : values) {
-          v = static_cast<int>(rng() % 100) < percent ? static_cast<std::int32_t>(rng() % 5 + 1)
-                                                      : -static_cast<std::int32_t>(rng() % 5);
-        }
+        const std::vector<std::int32_t> values = random_values(rng, n, percent);
         std::vector<std::int32_t> out(n, -7);
         out.resize(kernel.above(values.data(), n, 0, 17, out.data()));
         EXPECT_EQ(out, reference(values, 0, 17)) << kernel.name << ", n " << n << ", " << percent;
