@@ -22,22 +22,26 @@ void DepthPanorama::assign(const perception::RangeImage& image, const perception
   valid = true;
 }
 
+std::size_t DepthPanorama::pixel_of(double elevation, double azimuth) const {
+  const double e0 = projection.elevation_min_deg * kDegToRad;
+  const double span = (projection.elevation_max_deg - projection.elevation_min_deg) * kDegToRad;
+  const double row_f = (elevation - e0) / span * projection.rows;
+  if (!(row_f >= 0.0) || row_f >= projection.rows) return kOutside;
+  if (azimuth < 0.0) azimuth += 2.0 * std::numbers::pi;
+  int col = static_cast<int>(azimuth / (2.0 * std::numbers::pi) * projection.cols);
+  if (col >= projection.cols) col -= projection.cols;
+  return static_cast<std::size_t>(static_cast<int>(row_f) * projection.cols + col);
+}
+
 double DepthPanorama::depth_along(const Eigen::Vector3d& eye_world,
                                   const Eigen::Vector3d& dir_world) const {
   constexpr double kNone = std::numeric_limits<double>::infinity();
   if (!valid) return kNone;
   const Eigen::Matrix3d R_lidar_world = pose.rotation.toRotationMatrix().transpose();
   const Eigen::Vector3d dir = R_lidar_world * dir_world;
-  const double elevation = std::asin(std::clamp(dir.z(), -1.0, 1.0));
-  const double e0 = projection.elevation_min_deg * kDegToRad;
-  const double span = (projection.elevation_max_deg - projection.elevation_min_deg) * kDegToRad;
-  const double row_f = (elevation - e0) / span * projection.rows;
-  if (!(row_f >= 0.0) || row_f >= projection.rows) return kNone;
-  double azimuth = std::atan2(-dir.y(), dir.x());  // clockwise from x, as the Velodyne
-  if (azimuth < 0.0) azimuth += 2.0 * std::numbers::pi;
-  int col = static_cast<int>(azimuth / (2.0 * std::numbers::pi) * projection.cols);
-  if (col >= projection.cols) col -= projection.cols;
-  const auto pixel = static_cast<std::size_t>(static_cast<int>(row_f) * projection.cols + col);
+  const std::size_t pixel =
+      pixel_of(std::asin(std::clamp(dir.z(), -1.0, 1.0)), std::atan2(-dir.y(), dir.x()));
+  if (pixel == kOutside) return kNone;
   const float r = range[pixel];
   if (!(r > 0.0F)) return kNone;
   // The pixel's point, back in the world, and its distance from the eye.
@@ -54,21 +58,12 @@ double DepthPanorama::hit_along(const Eigen::Vector3d& eye_world, const Eigen::V
   const Eigen::Matrix3d R_lidar_world = pose.rotation.toRotationMatrix().transpose();
   const Eigen::Vector3d eye = R_lidar_world * (eye_world - pose.position);
   const Eigen::Vector3d dir = R_lidar_world * dir_world;
-  const double e0 = projection.elevation_min_deg * kDegToRad;
-  const double rows_per_rad =
-      projection.rows / ((projection.elevation_max_deg - projection.elevation_min_deg) * kDegToRad);
-  const double cols_per_rad = projection.cols / (2.0 * std::numbers::pi);
   for (double s = kFirst; s <= max_range_m; s += std::max(0.01, kGrowth * s)) {
     const Eigen::Vector3d q = eye + dir * s;  // in the LiDAR frame
-    const double horizontal = std::hypot(q.x(), q.y());
-    const double row_f = (std::atan2(q.z(), horizontal) - e0) * rows_per_rad;
-    if (!(row_f >= 0.0) || row_f >= projection.rows) continue;
-    double azimuth = std::atan2(-q.y(), q.x());  // clockwise from x, as the Velodyne
-    if (azimuth < 0.0) azimuth += 2.0 * std::numbers::pi;
-    int col = static_cast<int>(azimuth * cols_per_rad);
-    if (col >= projection.cols) col -= projection.cols;
-    const float r =
-        range[static_cast<std::size_t>(static_cast<int>(row_f) * projection.cols + col)];
+    const std::size_t pixel =
+        pixel_of(std::atan2(q.z(), std::hypot(q.x(), q.y())), std::atan2(-q.y(), q.x()));
+    if (pixel == kOutside) continue;
+    const float r = range[pixel];
     const double d = q.norm();
     if (!(r > 0.0F) || d < r) continue;
     // Back to where the ray met that range: |q| grows by (q . dir) / |q| per metre along it.

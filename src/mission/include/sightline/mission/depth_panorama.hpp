@@ -36,6 +36,11 @@ struct DepthPanorama {
   double hit_along(const Eigen::Vector3d& eye_world, const Eigen::Vector3d& dir_world,
                    double max_range_m) const;
 
+  // The range-image pixel of a LiDAR-frame direction (elevation, azimuth clockwise from x, as
+  // the Velodyne counts; both rad), or kOutside above or below the image.
+  static constexpr std::size_t kOutside = ~std::size_t{0};
+  std::size_t pixel_of(double elevation, double azimuth) const;
+
   perception::ProjectionOptions projection;
   perception::TimedPose pose;
   std::uint64_t frame = 0;
